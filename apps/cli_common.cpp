@@ -54,6 +54,11 @@ LoadedMap load_map(const std::string& path, const CommonOptions& co) {
   return m;
 }
 
+std::optional<grid::GridMap> picture_grid(const std::string& path, const io::MapFile& f, const CommonOptions& co) {
+  if (f.format != io::FileFormat::RosGrid) return std::nullopt;
+  return grid::import_grid_map(io::read_text_file(path), path, co.grid_options());
+}
+
 // Preprocessing progress on stderr. On a terminal: one updating line per stage, shown once a
 // stage has run for a second (small maps stay silent). Otherwise, with --progress (verbose):
 // a line per 10 % step. Silent when neither.

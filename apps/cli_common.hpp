@@ -122,6 +122,13 @@ struct LoadedMap {
 
 LoadedMap load_map(const std::string& path, const CommonOptions& co);
 
+/// For pictures: the occupancy grid of a ROS map_server map (imported again with the same
+/// options, about as long as reading the map), nothing for other formats.
+std::optional<grid::GridMap> picture_grid(const std::string& path, const io::MapFile& f, const CommonOptions& co);
+
+/// The world unit a picture's scale bar names: "m" for ROS maps, else "units".
+inline std::string world_unit(const io::MapFile& f) { return f.format == io::FileFormat::RosGrid ? "m" : "units"; }
+
 /// Preprocessing progress on stderr (see cli_common.cpp); empty when silent.
 paths::ProgressFn preprocess_progress(bool verbose);
 

@@ -105,12 +105,20 @@ int cmd_info(const std::string& path, bool json, const CommonOptions& co) {
 
 // The tours of a plan.json, drawn over the map (the partition is left out so the tours show).
 // The plan is in the file's own coordinates, the map in its local frame (io::to_local_frame).
-void add_plan(viz::Scene& sc, const problem::PlanFile& plan, Point origin) {
+// Goals for the visit-order labels: the plan's own (version 2), else its city positions in the
+// map's list (a --force'd plan may name positions the map lacks: those are left out).
+void add_plan(viz::Scene& sc, const problem::PlanFile& plan, const std::vector<Point>& cities, Point origin) {
   sc.partition = nullptr;
   sc.depot = plan.depot - origin;
   for (size_t i = 0; i < plan.tours.size(); ++i) {
     sc.tours.push_back(plan.tours[i].path);
     for (Point& p : sc.tours.back()) p = p - origin;
+    auto& goals = sc.tour_goals.emplace_back();
+    if (!plan.tours[i].goals.empty())
+      for (const Point& g : plan.tours[i].goals) goals.push_back(g - origin);
+    else
+      for (int c : plan.tours[i].cities)
+        if (c >= 0 && static_cast<size_t>(c) < cities.size()) goals.push_back(cities[c]);
     sc.tour_labels.push_back(
         fmt::format("robot {}: {:.2f} ({} cities)", i + 1, plan.tours[i].length, plan.tours[i].cities.size()));
   }
@@ -118,7 +126,7 @@ void add_plan(viz::Scene& sc, const problem::PlanFile& plan, Point origin) {
 }
 
 int cmd_render(const std::string& path, const std::string& svg, const std::string& png, const std::string& plan_path, int width,
-               bool force, const CommonOptions& co) {
+               bool force, bool labels, const CommonOptions& co) {
   if (svg.empty() && png.empty()) throw InputError("render needs --svg FILE or --png FILE");
   io::Outputs outs;
   const int svg_id = outs.add_file("--svg", svg);
@@ -140,10 +148,17 @@ int cmd_render(const std::string& path, const std::string& svg, const std::strin
   }
   sc.cities = m.file.cities;
   sc.title = std::filesystem::path(path).filename().string();
+  sc.unit = world_unit(m.file);
+  const std::optional<grid::GridMap> grid = picture_grid(path, m.file, co);
+  if (grid) {
+    sc.grid = &*grid;
+    sc.grid_offset = m.file.origin;
+  }
   if (m.env)
     sc.legend = {fmt::format("v = {}, h = {}", m.env->domain().vertex_count(), m.env->domain().holes().size()),
                  fmt::format("cells r = {}", m.env->partition().cell_count()), fmt::format("cities n = {}", sc.cities.size())};
-  if (plan) add_plan(sc, *plan, m.file.origin);
+  if (plan) add_plan(sc, *plan, m.file.cities, m.file.origin);
+  sc.labels = labels;
   if (outs.enabled(svg_id)) outs.set(svg_id, viz::render_picture(sc, viz::ImageFormat::Svg, width));
   if (outs.enabled(png_id)) outs.set(png_id, viz::render_picture(sc, viz::ImageFormat::Png, width));
   outs.commit();
@@ -175,7 +190,7 @@ int cmd_distances(const std::string& path, bool csv, const CommonOptions& co) {
 
 struct MapArgs {
   std::string path, svg, png, plan;
-  bool json = false, csv = false, force = false;
+  bool json = false, csv = false, force = false, labels = false;
   int width = 1000;
   CommonOptions co;
 };
@@ -196,9 +211,10 @@ void add_map_commands(CLI::App& app, Commands& cmds) {
   render->add_option("--svg", a->svg, "write SVG ('-': standard output)");
   render->add_option("--png", a->png, "write PNG ('-': standard output)");
   render->add_flag("--force", a->force, "draw a plan even if it records another map's SHA-256");
+  render->add_flag("--labels", a->labels, "number each goal by its visit order in its tour (with --plan)");
   add_integer(render, "--width", a->width, 100, 8000, "picture width in pixels")->default_str("1000");
   add_common(render, a->co, false);
-  cmds.push_back({render, [a] { return cmd_render(a->path, a->svg, a->png, a->plan, a->width, a->force, a->co); }});
+  cmds.push_back({render, [a] { return cmd_render(a->path, a->svg, a->png, a->plan, a->width, a->force, a->labels, a->co); }});
 
   auto* dist = app.add_subcommand("distances", "exact geodesic city-city matrix (world units, input order)");
   dist->add_option("PROBLEM", a->path, "map with cities, or instance file")->required();

@@ -93,9 +93,16 @@ int cmd_sense(const std::string& path, const SenseOptions& so, const CommonOptio
   const std::string split =
       fmt::format("the free space has {} separate components (robot radius {}; areas in world units^2)", w.size(), radius);
   viz::Scene sc;
+  const bool pictures = outs.enabled(svg_id) || outs.enabled(png_id);
+  sc.unit = world_unit(m.file);
+  const std::optional<grid::GridMap> grid = pictures ? picture_grid(path, m.file, co) : std::nullopt;
+  if (grid) {
+    sc.grid = &*grid;
+    sc.grid_offset = m.file.origin;
+  }
   // Several components: draw the map itself, since the picture holds one domain.
   std::optional<geometry::Domain> whole_map;
-  if (w.size() > 1 && !(so.svg.empty() && so.png.empty())) whole_map.emplace(m.file.border, m.file.holes, scale);
+  if (w.size() > 1 && pictures) whole_map.emplace(m.file.border, m.file.holes, scale);
   sc.domain = whole_map ? &*whole_map : &m.env->domain();
   if (so.check) {
     if (m.file.cities.empty()) throw InputError(fmt::format("{}: no sensing locations to check", path));
@@ -118,7 +125,8 @@ int cmd_sense(const std::string& path, const SenseOptions& so, const CommonOptio
     if (!empty.empty()) fmt::print(stderr, "polymtsp: warning: {}; no location in {}\n", split, fmt::join(empty, ", "));
     sc.cities = m.file.cities;
     sc.coverage_radii.assign(sc.cities.size(), D);
-    sc.nodes = {rep.uncovered_points};
+    if (pictures) sc.coverage_regions = sensing::visible_regions(w, sc.cities, D);
+    sc.marks = rep.uncovered_points;
     sc.legend = {fmt::format("{} locations, d = {}", sc.cities.size(), so.range),
                  fmt::format("uncovered {} %", percent(rep.uncovered, rep.samples))};
   } else {
@@ -171,6 +179,7 @@ int cmd_sense(const std::string& path, const SenseOptions& so, const CommonOptio
         clock.elapsed(), so.out);
     sc.cities = res.locations;
     sc.coverage_radii.assign(sc.cities.size(), D);
+    if (pictures) sc.coverage_regions = sensing::visible_regions(w, sc.cities, D);
     sc.legend = {fmt::format("{} locations", sc.cities.size()), fmt::format("range d = {}", so.range)};
   }
   sc.title = std::filesystem::path(path).filename().string();

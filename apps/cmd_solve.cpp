@@ -30,6 +30,7 @@ struct SolveOptions {
   bool no_time = false;
   bool progress = false;
   bool quiet = false;
+  bool labels = false;
   int width = 1000;
   std::map<std::string, std::string> solver_flags;  ///< parameter key -> text given on the command line
   CommonOptions co;
@@ -74,14 +75,35 @@ nlohmann::json solver_params(const solvers::SolverInfo& s, const std::map<std::s
   return params;
 }
 
-viz::Scene plan_scene(const problem::Problem& pr, const problem::Solution& s, const std::string& title) {
+// What every picture of solve shares: the map, the grid under it (ROS maps), cities and depot.
+struct PictureBase {
+  std::string unit = "units";
+  std::optional<grid::GridMap> grid;
+  Point origin{};
+  bool labels = false;
+};
+
+viz::Scene base_scene(const problem::Problem& pr, const PictureBase& pb) {
   viz::Scene sc;
   if (pr.environment()) sc.domain = &pr.environment()->domain();
   sc.cities = pr.input_cities();
   sc.depot = pr.depot();
+  sc.unit = pb.unit;
+  if (pb.grid) {
+    sc.grid = &*pb.grid;
+    sc.grid_offset = pb.origin;
+  }
+  return sc;
+}
+
+viz::Scene plan_scene(const problem::Problem& pr, const PictureBase& pb, const problem::Solution& s, const std::string& title) {
+  viz::Scene sc = base_scene(pr, pb);
+  sc.labels = pb.labels;
   sc.title = title;
   for (size_t i = 0; i < s.tours.size(); ++i) {
     sc.tours.push_back(s.tours[i].path);
+    auto& goals = sc.tour_goals.emplace_back();
+    for (int c : s.tours[i].cities) goals.push_back(pr.oracle_points()[c]);
     sc.tour_labels.push_back(fmt::format("robot {}: {:.2f} ({} cities)", i + 1, s.tours[i].length, s.tours[i].cities.size()));
   }
   sc.legend = {fmt::format("L = {:.3f}", s.max_length()), fmt::format("CE = {:.3f}", s.total_length()),
@@ -90,11 +112,8 @@ viz::Scene plan_scene(const problem::Problem& pr, const problem::Solution& s, co
 }
 
 // One picture per observed iteration of the rings (paper Fig. 5) into the --frames folder.
-viz::Scene frame_scene(const problem::Problem& pr, const std::string& solver, const solvers::Snapshot& s) {
-  viz::Scene sc;
-  if (pr.environment()) sc.domain = &pr.environment()->domain();
-  sc.cities = pr.input_cities();
-  sc.depot = pr.depot();
+viz::Scene frame_scene(const problem::Problem& pr, const PictureBase& pb, const std::string& solver, const solvers::Snapshot& s) {
+  viz::Scene sc = base_scene(pr, pb);
   sc.title = fmt::format("{} epoch {}", solver, s.iteration);
   for (const auto& r : *s.rings) {
     std::vector<Point> pts;
@@ -141,6 +160,11 @@ int cmd_solve(const SolveOptions& so) {
   std::FILE* report = report_stream(outs);
   io::MapFile file = read_map(so.path, so.co);
   print_warnings(file);
+  PictureBase pb;
+  pb.unit = world_unit(file);
+  pb.origin = file.origin;
+  pb.labels = so.labels;
+  if (outs.enabled(svg_id) || outs.enabled(png_id) || outs.enabled(frames_id)) pb.grid = picture_grid(so.path, file, so.co);
   problem::ProblemOptions po = so.co.to_problem();
   if (so.progress || !so.quiet) po.progress = preprocess_progress(so.progress);
   const problem::Problem pr = io::problem_from_file(std::move(file), po, so.co.cities);
@@ -149,7 +173,7 @@ int cmd_solve(const SolveOptions& so) {
       fmt::print(stderr, "epoch {:3d}  G = {:.4g}  error = {:.6g}  ({:.2f} s)\n", s.iteration, s.gain, s.error, s.elapsed_s);
     if (outs.enabled(frames_id) && s.rings)
       outs.write_to_directory(frames_id, fmt::format("epoch_{:03d}.png", s.iteration),
-                              viz::render_picture(frame_scene(pr, so.solver, s), viz::ImageFormat::Png, so.width));
+                              viz::render_picture(frame_scene(pr, pb, so.solver, s), viz::ImageFormat::Png, so.width));
   };
   const Plan p = plan_with_flags(pr, rq);
   if (!p.validation.ok()) throw std::runtime_error("solution failed validation: " + p.validation.detail);  // a bug, not bad input
@@ -158,9 +182,9 @@ int cmd_solve(const SolveOptions& so) {
   if (outs.enabled(waypoints.id)) waypoints.set(outs, problem::plan_from_json(plan_text, "plan"));
   const std::string title = fmt::format("{} {} k={}", pr.name(), so.solver, so.robots);
   if (outs.enabled(svg_id))
-    outs.set(svg_id, viz::render_picture(plan_scene(pr, p.solution, title), viz::ImageFormat::Svg, so.width));
+    outs.set(svg_id, viz::render_picture(plan_scene(pr, pb, p.solution, title), viz::ImageFormat::Svg, so.width));
   if (outs.enabled(png_id))
-    outs.set(png_id, viz::render_picture(plan_scene(pr, p.solution, title), viz::ImageFormat::Png, so.width));
+    outs.set(png_id, viz::render_picture(plan_scene(pr, pb, p.solution, title), viz::ImageFormat::Png, so.width));
   outs.commit();
   if (!so.quiet) {
     fmt::print(report, "{} {} k={} n={} seed={}: L = {:.4f}  CE = {:.4f}  CQ = {:.4f}  lower bound = {:.4f}\n", pr.name(),
@@ -240,6 +264,7 @@ void add_solve_commands(CLI::App& app, Commands& cmds) {
   solve->add_flag("--no-time", so->no_time, "write time_s as null, so plan.json is byte-identical across runs");
   solve->add_flag("--progress", so->progress, "print preprocessing steps and every epoch on stderr");
   solve->add_flag("--quiet,-q", so->quiet, "print nothing on success");
+  solve->add_flag("--labels", so->labels, "number each goal by its visit order in its tour (--svg, --png)");
   add_common(solve, so->co, true);
   cmds.push_back({solve, [so] { return cmd_solve(*so); }});
 

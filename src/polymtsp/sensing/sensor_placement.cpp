@@ -571,4 +571,72 @@ CoverageReport check_coverage(const mesh::Environment& env, const std::vector<Po
   return check_coverage(Components{&env}, locs, range, samples, seed);
 }
 
+namespace {
+
+// Sutherland-Hodgman step: the part of convex polygon `poly` where cross(d, x - u) * side >= 0,
+// i.e. left of the ray u + t d for side = +1, right of it for side = -1.
+std::vector<Point> clip_half_plane(const std::vector<Point>& poly, Point u, Point d, double side) {
+  std::vector<Point> out;
+  const size_t n = poly.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Point a = poly[i], b = poly[(i + 1) % n];
+    const double fa = side * geometry::cross(d, a - u), fb = side * geometry::cross(d, b - u);
+    if (fa >= 0) out.push_back(a);
+    if ((fa >= 0) != (fb >= 0)) out.push_back(a + (fa / (fa - fb)) * (b - a));
+  }
+  return out;
+}
+
+// The piece of the cone's cell seen through the cone (paths::ConeRecord): left of the ray from u
+// through R, right of the ray through L.
+std::vector<Point> cone_piece(const mesh::ConvexPartition& P, Point u, const paths::ConeRecord& c) {
+  const auto cell = P.cell_points(c.cell);
+  std::vector<Point> poly(cell.begin(), cell.end());
+  if (c.full()) return poly;
+  poly = clip_half_plane(poly, u, P.point(c.R) - u, 1.0);
+  return clip_half_plane(poly, u, P.point(c.L) - u, -1.0);
+}
+
+std::vector<std::vector<Point>> region_with(const mesh::Environment& env, const paths::VisibilityExpander& ex, Point p) {
+  std::vector<std::vector<Point>> pieces;
+  const int cell = env.locate(p);
+  if (cell < 0) return pieces;
+  std::vector<paths::ConeRecord> cones;
+  ex.record_cones(&cones);
+  ex.from_point(
+      p, cell, -1, [](int) {}, [](int) {});
+  ex.record_cones(nullptr);
+  for (const auto& c : cones) {
+    auto piece = cone_piece(env.partition(), p, c);
+    if (piece.size() >= 3) pieces.push_back(std::move(piece));
+  }
+  return pieces;
+}
+
+}  // namespace
+
+std::vector<std::vector<Point>> visible_region(const mesh::Environment& env, Point p, double range) {
+  const std::vector<Point> none;
+  const paths::CityCells cells(env, none);
+  const paths::VisibilityExpander ex(env, none, cells);
+  ex.set_range(range);
+  return region_with(env, ex, p);
+}
+
+std::vector<std::vector<std::vector<Point>>> visible_regions(const Components& w, const std::vector<Point>& locations,
+                                                             double range) {
+  std::vector<std::vector<std::vector<Point>>> out(locations.size());
+  std::vector<int> comp(locations.size());
+  for (size_t i = 0; i < locations.size(); ++i) comp[i] = component_of(w, locations[i]);
+  const std::vector<Point> none;
+  for (size_t c = 0; c < w.size(); ++c) {
+    const paths::CityCells cells(*w[c], none);
+    const paths::VisibilityExpander ex(*w[c], none, cells);
+    ex.set_range(range);
+    for (size_t i = 0; i < locations.size(); ++i)
+      if (comp[i] == static_cast<int>(c)) out[i] = region_with(*w[c], ex, locations[i]);
+  }
+  return out;
+}
+
 }  // namespace polymtsp::sensing

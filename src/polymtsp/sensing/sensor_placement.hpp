@@ -50,6 +50,20 @@ struct PlacementResult {
   int refinement_added = 0;      ///< locations added by adaptive refinement of shadowed parts
 };
 
+/// What location p sees of its component (for pictures, paper §2's visibility within range):
+/// convex pieces, each a partition cell cut by the view cone through which p sees into it
+/// (counter-clockwise, map units), from the cone expansion of paths::VisibilityExpander limited to
+/// `range` (map units, > 0). Only cells within range are reached, but the pieces are NOT clipped
+/// to the range disc: callers intersect with it (a picture clips to the disc). Pieces may share
+/// edges and, where p lies on a cell boundary, overlap. Empty when p is outside env.
+/// Cost: the cells the range-limited expansion reaches (not the whole map).
+std::vector<std::vector<Point>> visible_region(const mesh::Environment& env, Point p, double range);
+
+/// visible_region of every location in the component of w holding it (empty for a location
+/// outside W), sharing one expander per component.
+std::vector<std::vector<std::vector<Point>>> visible_regions(const Components& w, const std::vector<Point>& locations,
+                                                             double range);
+
 /// Throws InputError for a bad range or parameters. Deterministic for a given seed.
 /// Complexity: O(candidates x cells within range) visibility expansions + greedy O(pairs log).
 /// Never returns an empty set of locations.

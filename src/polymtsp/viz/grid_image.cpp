@@ -26,8 +26,9 @@ std::uint32_t pixel_colour(const grid::GridMap& m, int c, int r) {
   return cell == grid::Cell::Unknown ? 0xA0A0A0 : 0x000000;
 }
 
-cairo_surface_t* grid_surface(const grid::GridMap& m) {
-  const int w = m.grid.width, h = m.grid.height;
+template <class Colour>
+cairo_surface_t* grid_surface(const grid::OccupancyGrid& g, Colour colour) {
+  const int w = g.width, h = g.height;
   cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
   if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) return s;
   cairo_surface_flush(s);
@@ -35,7 +36,7 @@ cairo_surface_t* grid_surface(const grid::GridMap& m) {
   const int stride = cairo_image_surface_get_stride(s);
   for (int r = 0; r < h; ++r) {
     auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<size_t>(r) * stride);
-    for (int c = 0; c < w; ++c) row[c] = pixel_colour(m, c, r);
+    for (int c = 0; c < w; ++c) row[c] = colour(c, r);
   }
   cairo_surface_mark_dirty(s);
   return s;
@@ -43,12 +44,19 @@ cairo_surface_t* grid_surface(const grid::GridMap& m) {
 
 }  // namespace
 
+cairo_surface_t* grid_grey_surface(const grid::OccupancyGrid& g) {
+  return grid_surface(g, [&](int c, int r) -> std::uint32_t {
+    const grid::Cell cell = g.cell(c, r);
+    return cell == grid::Cell::Free ? 0xFFFFFF : (cell == grid::Cell::Unknown ? 0xC8C8C8 : 0x505050);
+  });
+}
+
 std::string render_grid_picture(const grid::GridMap& m, int width_px) {
   width_px = std::clamp(width_px, 100, 8000);
   const int w = m.grid.width, h = m.grid.height;
   const double k = double(width_px) / w;  // picture pixels per grid pixel
   const int out_h = std::max(1, static_cast<int>(std::ceil(h * k)));
-  cairo_surface_t* img = grid_surface(m);
+  cairo_surface_t* img = grid_surface(m.grid, [&](int c, int r) { return pixel_colour(m, c, r); });
   cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_px, out_h);
   cairo_t* cr = cairo_create(surf);
   cairo_scale(cr, k, k);

@@ -4,7 +4,13 @@
 
 #include "polymtsp/grid/grid_map.hpp"
 
+struct _cairo_surface;
+
 namespace polymtsp::viz {
+
+/// The grid as a cairo image (one pixel per cell, row 0 at the top) in greys: free white,
+/// unknown light grey, occupied dark grey, whatever the import kept. The caller destroys it.
+::_cairo_surface* grid_grey_surface(const grid::OccupancyGrid& g);
 
 /// PNG bytes: the grid's pixels (free of the polygon's component white, other free pixels pale
 /// blue, removed specks pale red, unknown grey, occupied black), scaled to about width_px wide

@@ -11,6 +11,7 @@
 #include "polymtsp/geometry/error.hpp"
 #include "polymtsp/io/output_file.hpp"
 #include "polymtsp/text/utf8.hpp"
+#include "polymtsp/viz/grid_image.hpp"
 
 namespace polymtsp::viz {
 
@@ -34,12 +35,7 @@ cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned i
   return CAIRO_STATUS_SUCCESS;
 }
 
-struct Frame {
-  double x0, y0, s, h_px, margin;
-  Point to_px(Point p) const { return {margin + (p.x - x0) * s, h_px - margin - (p.y - y0) * s}; }
-};
-
-void ring_path(cairo_t* cr, const Frame& f, const std::vector<Point>& ring, bool close) {
+void ring_path(cairo_t* cr, const Layout& f, const std::vector<Point>& ring, bool close) {
   for (size_t i = 0; i < ring.size(); ++i) {
     const Point q = f.to_px(ring[i]);
     if (i == 0)
@@ -50,57 +46,92 @@ void ring_path(cairo_t* cr, const Frame& f, const std::vector<Point>& ring, bool
   if (close) cairo_close_path(cr);
 }
 
-void draw(cairo_t* cr, const Scene& sc, const Frame& f, double w_px, double h_px, double legend_w) {
-  cairo_set_source_rgb(cr, 1, 1, 1);
+// The occupancy grid in grey under the polygon: image pixel (c, r) covers lattice [c, c+1] x
+// [h-r-1, h-r] (row 0 at the top), placed by grid::to_map_frame (origin, resolution, yaw).
+void draw_grid(cairo_t* cr, const Scene& sc, const Layout& f) {
+  const grid::OccupancyGrid& g = sc.grid->grid;
+  const double q = grid::kQuarter;
+  auto px = [&](double c, double r) { return f.to_px(grid::to_map_frame(g, c * q, (g.height - r) * q) - sc.grid_offset); };
+  const Point a = px(0, 0), b = px(1, 0), c = px(0, 1);
+  cairo_matrix_t m;
+  cairo_matrix_init(&m, b.x - a.x, b.y - a.y, c.x - a.x, c.y - a.y, a.x, a.y);
+  cairo_surface_t* img = grid_grey_surface(g);
+  cairo_save(cr);
+  cairo_rectangle(cr, 0, 0, f.width_px - f.legend_w, f.height_px);
+  cairo_clip(cr);
+  cairo_transform(cr, &m);
+  cairo_set_source_surface(cr, img, 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
   cairo_paint(cr);
-  const double unit = std::max(1.0, w_px / 1000.0);  // line width scale
-  if (sc.domain) {
-    // Obstacles (outside border and holes) grey, free space white.
+  cairo_restore(cr);
+  cairo_surface_destroy(img);
+}
+
+// Obstacles (outside border and holes) grey, free space white; over a grid only a light tint so
+// the grid's own cells show through.
+void draw_domain(cairo_t* cr, const Scene& sc, const Layout& f, double unit) {
+  if (sc.grid)
+    cairo_set_source_rgba(cr, 0.55, 0.55, 0.58, 0.3);
+  else
     cairo_set_source_rgb(cr, 0.55, 0.55, 0.58);
-    cairo_rectangle(cr, 0, 0, w_px - legend_w, h_px);
-    ring_path(cr, f, sc.domain->border(), true);
-    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
-    cairo_fill(cr);
-    for (const auto& hole : sc.domain->holes()) {
-      ring_path(cr, f, hole, true);
-      cairo_fill(cr);
-    }
-    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
-    cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
-    cairo_set_line_width(cr, 1.2 * unit);
-    ring_path(cr, f, sc.domain->border(), true);
+  cairo_rectangle(cr, 0, 0, f.width_px - f.legend_w, f.height_px);
+  ring_path(cr, f, sc.domain->border(), true);
+  for (const auto& hole : sc.domain->holes()) ring_path(cr, f, hole, true);
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+  cairo_fill(cr);
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+  cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
+  cairo_set_line_width(cr, 1.2 * unit);
+  ring_path(cr, f, sc.domain->border(), true);
+  cairo_stroke(cr);
+  for (const auto& hole : sc.domain->holes()) {
+    ring_path(cr, f, hole, true);
     cairo_stroke(cr);
-    for (const auto& hole : sc.domain->holes()) {
-      ring_path(cr, f, hole, true);
-      cairo_stroke(cr);
+  }
+}
+
+void draw_partition(cairo_t* cr, const mesh::ConvexPartition& P, const Layout& f, double unit) {
+  const double dash[] = {4.0 * unit, 3.0 * unit};
+  cairo_set_dash(cr, dash, 2, 0);
+  cairo_set_source_rgba(cr, 0.2, 0.35, 0.8, 0.7);
+  cairo_set_line_width(cr, 0.7 * unit);
+  for (int c = 0; c < P.cell_count(); ++c) {
+    const auto& cell = P.cell(c);
+    const size_t n = cell.vertices.size();
+    for (size_t i = 0; i < n; ++i) {
+      const int nb = cell.neighbors[i];
+      if (nb < c) continue;  // boundary (-1) or drawn from the other side
+      const Point a = f.to_px(P.point(cell.vertices[i]));
+      const Point b = f.to_px(P.point(cell.vertices[(i + 1) % n]));
+      cairo_move_to(cr, a.x, a.y);
+      cairo_line_to(cr, b.x, b.y);
     }
   }
-  if (sc.partition) {
-    const double dash[] = {4.0 * unit, 3.0 * unit};
-    cairo_set_dash(cr, dash, 2, 0);
-    cairo_set_source_rgba(cr, 0.2, 0.35, 0.8, 0.7);
-    cairo_set_line_width(cr, 0.7 * unit);
-    for (int c = 0; c < sc.partition->cell_count(); ++c) {
-      const auto& cell = sc.partition->cell(c);
-      const size_t n = cell.vertices.size();
-      for (size_t i = 0; i < n; ++i) {
-        const int nb = cell.neighbors[i];
-        if (nb < c) continue;  // boundary (-1) or drawn from the other side
-        const Point a = f.to_px(sc.partition->point(cell.vertices[i]));
-        const Point b = f.to_px(sc.partition->point(cell.vertices[(i + 1) % n]));
-        cairo_move_to(cr, a.x, a.y);
-        cairo_line_to(cr, b.x, b.y);
-      }
-    }
-    cairo_stroke(cr);
-    cairo_set_dash(cr, nullptr, 0, 0);
-  }
+  cairo_stroke(cr);
+  cairo_set_dash(cr, nullptr, 0, 0);
+}
+
+// Per city its range disc, or (with coverage_regions) what it sees: the visible pieces clipped
+// to the disc, filled as one non-zero path so overlapping pieces are not shaded twice.
+void draw_coverage(cairo_t* cr, const Scene& sc, const Layout& f) {
   for (size_t i = 0; i < sc.coverage_radii.size() && i < sc.cities.size(); ++i) {
     const Point q = f.to_px(sc.cities[i]);
-    cairo_set_source_rgba(cr, 0.1, 0.6, 0.2, 0.08);
-    cairo_arc(cr, q.x, q.y, sc.coverage_radii[i] * f.s, 0, 2 * M_PI);
+    cairo_set_source_rgba(cr, 0.1, 0.6, 0.2, 0.15);
+    if (i >= sc.coverage_regions.size()) {
+      cairo_arc(cr, q.x, q.y, sc.coverage_radii[i] * f.px_per_unit, 0, 2 * M_PI);
+      cairo_fill(cr);
+      continue;
+    }
+    cairo_save(cr);
+    cairo_arc(cr, q.x, q.y, sc.coverage_radii[i] * f.px_per_unit, 0, 2 * M_PI);
+    cairo_clip(cr);
+    for (const auto& piece : sc.coverage_regions[i]) ring_path(cr, f, piece, true);
     cairo_fill(cr);
+    cairo_restore(cr);
   }
+}
+
+void draw_rings(cairo_t* cr, const Scene& sc, const Layout& f, double unit) {
   for (size_t t = 0; t < sc.nodes.size(); ++t) {
     double r, g, b;
     robot_colour(static_cast<int>(t), r, g, b);
@@ -114,6 +145,37 @@ void draw(cairo_t* cr, const Scene& sc, const Frame& f, double w_px, double h_px
       cairo_fill(cr);
     }
   }
+}
+
+// n filled triangles along the polyline (pixels) at lengths (i + 1/2) / n of its total, each
+// pointing along the direction of travel there. One path per arrow.
+void draw_arrows(cairo_t* cr, const std::vector<Point>& px, int n, double size) {
+  double total = 0;
+  for (size_t i = 1; i < px.size(); ++i) total += geometry::distance(px[i - 1], px[i]);
+  if (n <= 0 || total <= 0) return;
+  size_t seg = 1;
+  double before = 0;  // length of the polyline before segment seg
+  for (int k = 0; k < n; ++k) {
+    const double at = (k + 0.5) / n * total;
+    while (seg + 1 < px.size() && before + geometry::distance(px[seg - 1], px[seg]) < at) {
+      before += geometry::distance(px[seg - 1], px[seg]);
+      ++seg;
+    }
+    const Point a = px[seg - 1], b = px[seg];
+    const double len = geometry::distance(a, b);
+    if (len <= 0) continue;
+    const Point d{(b.x - a.x) / len, (b.y - a.y) / len}, nrm{-d.y, d.x};
+    const double t = std::clamp((at - before) / len, 0.0, 1.0);
+    const Point q{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+    cairo_move_to(cr, q.x + d.x * size, q.y + d.y * size);
+    cairo_line_to(cr, q.x - d.x * size * 0.7 + nrm.x * size * 0.7, q.y - d.y * size * 0.7 + nrm.y * size * 0.7);
+    cairo_line_to(cr, q.x - d.x * size * 0.7 - nrm.x * size * 0.7, q.y - d.y * size * 0.7 - nrm.y * size * 0.7);
+    cairo_close_path(cr);
+    cairo_fill(cr);
+  }
+}
+
+void draw_tours(cairo_t* cr, const Scene& sc, const Layout& f, double unit) {
   for (size_t t = 0; t < sc.tours.size(); ++t) {
     double r, g, b;
     robot_colour(static_cast<int>(t), r, g, b);
@@ -122,32 +184,75 @@ void draw(cairo_t* cr, const Scene& sc, const Frame& f, double w_px, double h_px
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     ring_path(cr, f, sc.tours[t], false);
     cairo_stroke(cr);
+    std::vector<Point> px;
+    for (const Point& p : sc.tours[t]) px.push_back(f.to_px(p));
+    draw_arrows(cr, px, std::clamp(sc.arrows_per_tour, 0, 100), 7.5 * unit);
   }
+}
+
+void depot_symbol(cairo_t* cr, Point q, double unit) {
+  const double s = 7 * unit;
+  cairo_set_source_rgb(cr, 1, 0.85, 0);
+  cairo_rectangle(cr, q.x - s / 2, q.y - s / 2, s, s);
+  cairo_fill_preserve(cr);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, 1.2 * unit);
+  cairo_stroke(cr);
+}
+
+// Visit order 1, 2, ... of each tour's goals, in the tour's colour, up and right of the goal.
+void draw_labels(cairo_t* cr, const Scene& sc, const Layout& f, double unit) {
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+  cairo_set_font_size(cr, 10 * unit);
+  for (size_t t = 0; t < sc.tour_goals.size(); ++t) {
+    double r, g, b;
+    robot_colour(static_cast<int>(t), r, g, b);
+    cairo_set_source_rgb(cr, r, g, b);
+    for (size_t j = 0; j < sc.tour_goals[t].size(); ++j) {
+      const Point q = f.to_px(sc.tour_goals[t][j]);
+      cairo_move_to(cr, q.x + 3.5 * unit, q.y - 3.5 * unit);
+      cairo_show_text(cr, fmt::format("{}", j + 1).c_str());
+    }
+  }
+}
+
+void draw_map(cairo_t* cr, const Scene& sc, const Layout& f, double unit) {
+  if (sc.grid) draw_grid(cr, sc, f);
+  if (sc.domain) draw_domain(cr, sc, f, unit);
+  if (sc.partition) draw_partition(cr, *sc.partition, f, unit);
+  draw_coverage(cr, sc, f);
+  draw_rings(cr, sc, f, unit);
+  cairo_set_source_rgba(cr, 0.85, 0.1, 0.1, 0.8);
+  for (const Point& p : sc.marks) {
+    const Point q = f.to_px(p);
+    cairo_arc(cr, q.x, q.y, 1.8 * unit, 0, 2 * M_PI);
+    cairo_fill(cr);
+  }
+  draw_tours(cr, sc, f, unit);
   cairo_set_source_rgb(cr, 0, 0, 0);
   for (const Point& c : sc.cities) {
     const Point q = f.to_px(c);
     cairo_arc(cr, q.x, q.y, 2.6 * unit, 0, 2 * M_PI);
     cairo_fill(cr);
   }
-  if (sc.depot) {
-    const Point q = f.to_px(*sc.depot);
-    const double s = 7 * unit;
-    cairo_set_source_rgb(cr, 1, 0.85, 0);
-    cairo_rectangle(cr, q.x - s / 2, q.y - s / 2, s, s);
-    cairo_fill_preserve(cr);
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_set_line_width(cr, 1.2 * unit);
-    cairo_stroke(cr);
-  }
-  // Legend column on the right.
-  const double lx = w_px - legend_w + 10 * unit;
+  if (sc.depot) depot_symbol(cr, f.to_px(*sc.depot), unit);
+  if (sc.labels) draw_labels(cr, sc, f, unit);
+}
+
+// Legend column on the right: title, one swatch per tour, the depot symbol, extra lines, and the
+// scale bar (a black bar of f.bar.px pixels with its label under it).
+void draw_legend(cairo_t* cr, const Scene& sc, const Layout& f, double unit) {
+  const double lx = f.width_px - f.legend_w + 10 * unit;
   double ly = 24 * unit;
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, 13 * unit);
+  auto text = [&](double x, const std::string& s) {
+    cairo_move_to(cr, x, ly);
+    cairo_show_text(cr, text::escape_invalid_utf8(s).c_str());
+  };
   if (!sc.title.empty()) {
     cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_move_to(cr, lx, ly);
-    cairo_show_text(cr, text::escape_invalid_utf8(sc.title).c_str());
+    text(lx, sc.title);
     ly += 22 * unit;
   }
   for (size_t t = 0; t < sc.tour_labels.size(); ++t) {
@@ -157,21 +262,48 @@ void draw(cairo_t* cr, const Scene& sc, const Frame& f, double w_px, double h_px
     cairo_rectangle(cr, lx, ly - 10 * unit, 18 * unit, 8 * unit);
     cairo_fill(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_move_to(cr, lx + 24 * unit, ly);
-    cairo_show_text(cr, text::escape_invalid_utf8(sc.tour_labels[t]).c_str());
+    text(lx + 24 * unit, sc.tour_labels[t]);
+    ly += 18 * unit;
+  }
+  if (sc.depot) {
+    depot_symbol(cr, {lx + 9 * unit, ly - 6 * unit}, unit);
+    text(lx + 24 * unit, "depot (start and end)");
     ly += 18 * unit;
   }
   cairo_set_source_rgb(cr, 0, 0, 0);
   for (const std::string& s : sc.legend) {
-    cairo_move_to(cr, lx, ly);
-    cairo_show_text(cr, text::escape_invalid_utf8(s).c_str());
+    text(lx, s);
     ly += 18 * unit;
   }
+  ly += 8 * unit;
+  cairo_rectangle(cr, lx, ly - 5 * unit, f.bar.px, 5 * unit);
+  cairo_fill(cr);
+  ly += 16 * unit;
+  text(lx, f.bar.label);
+}
+
+void draw(cairo_t* cr, const Scene& sc, const Layout& f) {
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  const double unit = std::max(1.0, f.width_px / 1000.0);  // line width scale
+  draw_map(cr, sc, f, unit);
+  draw_legend(cr, sc, f, unit);
 }
 
 }  // namespace
 
-std::string render_picture(const Scene& sc, ImageFormat format, int width_px) {
+ScaleBar round_scale_bar(double max_world, const std::string& unit) {
+  ScaleBar bar;
+  const int k = static_cast<int>(std::floor(std::log10(max_world)));
+  const double p = std::pow(10.0, k);
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * p <= max_world * (1 + 1e-12)) bar.world_length = m * p;
+  if (bar.world_length == 0) bar.world_length = p;  // rounding at an exact power of ten
+  bar.label = fmt::format("{:.{}f} {}", bar.world_length, std::max(0, -k), unit);
+  return bar;
+}
+
+Layout picture_layout(const Scene& sc, int width_px) {
   width_px = std::clamp(width_px, 100, 8000);
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
   auto grow = [&](Point p) {
@@ -191,13 +323,29 @@ std::string render_picture(const Scene& sc, ImageFormat format, int width_px) {
     x0 = y0 = 0;
     x1 = y1 = 1;
   }
+  Layout f;
   const double w = std::max(x1 - x0, 1e-12), h = std::max(y1 - y0, 1e-12);
-  const double legend_w = 0.24 * width_px;
-  const double margin = 0.02 * width_px;
-  const double draw_w = width_px - legend_w - 2 * margin;
-  const double s = draw_w / w;
-  const double h_px = std::max(h * s + 2 * margin, 24.0 * (4 + sc.tour_labels.size() + sc.legend.size()) * width_px / 1000.0);
-  const Frame f{x0, y0, s, h_px, margin};
+  f.width_px = width_px;
+  f.legend_w = 0.24 * width_px;
+  f.margin = 0.02 * width_px;
+  const double draw_w = width_px - f.legend_w - 2 * f.margin;
+  f.px_per_unit = draw_w / w;
+  f.x0 = x0;
+  f.y0 = y0;
+  const size_t rows = 6 + sc.tour_labels.size() + sc.legend.size() + (sc.depot ? 1 : 0);  // + title, scale bar
+  f.height_px = std::max(h * f.px_per_unit + 2 * f.margin, 24.0 * rows * width_px / 1000.0);
+  // The bar fits the legend column and is at most a quarter of the drawing's width.
+  const double wpu = sc.world_per_unit > 0 ? sc.world_per_unit : (sc.domain ? sc.domain->scale() : 1.0);
+  const double max_px = std::min(0.25 * draw_w, f.legend_w - 30.0 * width_px / 1000.0);
+  f.bar = round_scale_bar(max_px / f.px_per_unit * wpu, sc.unit);
+  f.bar.px = f.bar.world_length / wpu * f.px_per_unit;
+  return f;
+}
+
+std::string render_picture(const Scene& sc, ImageFormat format, int width_px) {
+  const Layout f = picture_layout(sc, width_px);
+  width_px = static_cast<int>(f.width_px);
+  const double h_px = f.height_px;
   std::string bytes;
   cairo_surface_t* surf = nullptr;
   if (format == ImageFormat::Svg)
@@ -205,7 +353,7 @@ std::string render_picture(const Scene& sc, ImageFormat format, int width_px) {
   else
     surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_px, static_cast<int>(std::ceil(h_px)));
   cairo_t* cr = cairo_create(surf);
-  draw(cr, sc, f, width_px, h_px, legend_w);
+  draw(cr, sc, f);
   cairo_status_t st = cairo_status(cr);
   cairo_destroy(cr);
   if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(surf);
