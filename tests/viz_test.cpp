@@ -12,6 +12,7 @@
 #include "polymtsp/geometry/clearance.hpp"
 #include "polymtsp/geometry/predicates.hpp"
 #include "polymtsp/sensing/sensor_placement.hpp"
+#include "polymtsp/viz/grid_image.hpp"
 #include "polymtsp/viz/render.hpp"
 
 using namespace polymtsp;
@@ -66,6 +67,23 @@ std::vector<SvgPath> drawn_paths(const std::string& svg) {
     if (!p.pts.empty()) out.push_back(std::move(p));
   }
   return out;
+}
+
+// PNG bytes -> cairo image surface (the caller checks the status and destroys it).
+cairo_surface_t* decode_png(const std::string& png) {
+  struct Reader {
+    const std::string* s;
+    size_t at = 0;
+  } rd{&png};
+  return cairo_image_surface_create_from_png_stream(
+      [](void* c, unsigned char* data, unsigned int n) {
+        auto* r = static_cast<Reader*>(c);
+        if (r->at + n > r->s->size()) return CAIRO_STATUS_READ_ERROR;
+        std::copy_n(r->s->data() + r->at, n, data);
+        r->at += n;
+        return CAIRO_STATUS_SUCCESS;
+      },
+      &rd);
 }
 
 size_t count_glyphs(const std::string& svg) {
@@ -236,20 +254,7 @@ TEST(VizSensing, PngShadesOnlyWhatIsSeen) {
   sc.cities = {w.loc};
   sc.coverage_radii = {w.range};
   sc.coverage_regions = sensing::visible_regions({&w.env}, sc.cities, w.range);
-  std::string png = viz::render_picture(sc, viz::ImageFormat::Png, 1000);
-  struct Reader {
-    const std::string* s;
-    size_t at = 0;
-  } rd{&png};
-  cairo_surface_t* img = cairo_image_surface_create_from_png_stream(
-      [](void* c, unsigned char* data, unsigned int n) {
-        auto* r = static_cast<Reader*>(c);
-        if (r->at + n > r->s->size()) return CAIRO_STATUS_READ_ERROR;
-        std::copy_n(r->s->data() + r->at, n, data);
-        r->at += n;
-        return CAIRO_STATUS_SUCCESS;
-      },
-      &rd);
+  cairo_surface_t* img = decode_png(viz::render_picture(sc, viz::ImageFormat::Png, 1000));
   ASSERT_EQ(cairo_surface_status(img), CAIRO_STATUS_SUCCESS);
   const viz::Layout lay = viz::picture_layout(sc, 1000);
   auto pixel = [&](Point p) {
@@ -263,5 +268,39 @@ TEST(VizSensing, PngShadesOnlyWhatIsSeen) {
   const uint32_t seen = pixel({2, 8});
   EXPECT_NE(seen, 0xFFFFFFu);
   EXPECT_GT((seen >> 8) & 0xFF, (seen >> 16) & 0xFF);  // green above red: the green tint
+  cairo_surface_destroy(img);
+}
+
+// import-grid's picture: a black bar of the scale bar's length in pixels in the bottom-left
+// corner, `world_length / resolution` grid pixels long at the picture's zoom.
+TEST(VizGridPicture, ScaleBarLengthInPixels) {
+  grid::OccupancyGrid g;
+  g.width = 200;
+  g.height = 120;
+  g.resolution = 0.05;
+  g.value.assign(static_cast<size_t>(g.width) * g.height, 0);
+  for (int r = 0; r < g.height; ++r)
+    for (int c = 0; c < g.width; ++c)
+      if (r < 2 || c < 2 || r >= g.height - 2 || c >= g.width - 2) g.value[static_cast<size_t>(r) * g.width + c] = 100;
+  const grid::GridMap m = grid::polygon_from_grid(g, {});
+  const viz::ScaleBar bar = viz::grid_scale_bar(g, 1000);
+  EXPECT_EQ(bar.label, "2 m");  // largest round length within a quarter of 10 m
+  EXPECT_NEAR(bar.px, 2 / 0.05 * (1000.0 / 200), 1e-9);
+  const std::string png = viz::render_grid_picture(m, 1000);
+  cairo_surface_t* img = decode_png(png);
+  ASSERT_EQ(cairo_surface_status(img), CAIRO_STATUS_SUCCESS);
+  // The longest run of black pixels in the bottom 40 rows, above the map's own 10-pixel black
+  // border wall, is the bar.
+  const int h = cairo_image_surface_get_height(img), stride = cairo_image_surface_get_stride(img);
+  const auto* data = cairo_image_surface_get_data(img);
+  int longest = 0;
+  for (int r = h - 40; r < h - 11; ++r) {
+    const auto* row = reinterpret_cast<const uint32_t*>(data + static_cast<size_t>(r) * stride);
+    for (int c = 0, run = 0; c < cairo_image_surface_get_width(img); ++c) {
+      run = (row[c] & 0xFFFFFF) == 0 ? run + 1 : 0;
+      longest = std::max(longest, run);
+    }
+  }
+  EXPECT_NEAR(longest, bar.px, 1.0);
   cairo_surface_destroy(img);
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "polymtsp/geometry/error.hpp"
+#include "polymtsp/viz/render.hpp"
 
 namespace polymtsp::viz {
 
@@ -42,7 +43,33 @@ cairo_surface_t* grid_surface(const grid::OccupancyGrid& g, Colour colour) {
   return s;
 }
 
+// A scale bar in metres in the lower-left corner, on a white box so it reads over any cells:
+// a black bar of grid_scale_bar(...).px pixels with its label to the right.
+void draw_scale_bar(cairo_t* cr, const ScaleBar& bar, int out_h, double unit) {
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, 13 * unit);
+  cairo_text_extents_t te;
+  cairo_text_extents(cr, bar.label.c_str(), &te);
+  const double x = 8 * unit, y = out_h - 8 * unit;
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+  cairo_rectangle(cr, x - 4 * unit, y - 20 * unit, bar.px + te.x_advance + 18 * unit, 24 * unit);
+  cairo_fill(cr);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_rectangle(cr, x, y - 9 * unit, bar.px, 5 * unit);
+  cairo_fill(cr);
+  cairo_move_to(cr, x + bar.px + 6 * unit, y - 3 * unit);
+  cairo_show_text(cr, bar.label.c_str());
+}
+
 }  // namespace
+
+ScaleBar grid_scale_bar(const grid::OccupancyGrid& g, int width_px) {
+  width_px = std::clamp(width_px, 100, 8000);
+  const double k = double(width_px) / g.width;  // picture pixels per grid pixel
+  ScaleBar bar = round_scale_bar(0.25 * g.width * g.resolution, "m");
+  bar.px = bar.world_length / g.resolution * k;
+  return bar;
+}
 
 cairo_surface_t* grid_grey_surface(const grid::OccupancyGrid& g) {
   return grid_surface(g, [&](int c, int r) -> std::uint32_t {
@@ -75,6 +102,8 @@ std::string render_grid_picture(const grid::GridMap& m, int width_px) {
   cairo_set_line_width(cr, std::max(0.35, 1.2 / k));
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_stroke(cr);
+  cairo_identity_matrix(cr);
+  draw_scale_bar(cr, grid_scale_bar(m.grid, width_px), out_h, std::max(1.0, width_px / 1000.0));
   cairo_status_t st = cairo_status(cr);
   cairo_destroy(cr);
   std::string bytes;
