@@ -128,6 +128,7 @@ void add_plan(viz::Scene& sc, const problem::PlanFile& plan, const std::vector<P
 int cmd_render(const std::string& path, const std::string& svg, const std::string& png, const std::string& plan_path, int width,
                bool force, bool labels, const CommonOptions& co) {
   if (svg.empty() && png.empty()) throw InputError("render needs --svg FILE or --png FILE");
+  if (labels && plan_path.empty()) throw InputError("--labels numbers the goals of a plan's tours: it needs --plan");
   io::Outputs outs;
   const int svg_id = outs.add_file("--svg", svg);
   const int png_id = outs.add_file("--png", png);

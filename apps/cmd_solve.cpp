@@ -150,6 +150,8 @@ int cmd_solve(const SolveOptions& so) {
     throw InputError(
         fmt::format("--frames needs a solver that reports its rings ({}), not {}", fmt::join(with, ", "), so.solver));
   }
+  if (so.labels && so.svg.empty() && so.png.empty())
+    throw InputError("--labels numbers the goals in the plan's picture: it needs --svg or --png");
   // Every output is checked before the preprocessing starts, and written only at the end.
   io::Outputs outs;
   const int out_id = outs.add_file("--out", so.out);

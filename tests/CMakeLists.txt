@@ -82,3 +82,7 @@ set_tests_properties(cli_grid_import PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED
 
 # The installable CMake package and pkg-config file, as consumers use them.
 add_subdirectory(package)
+# solve --labels without a picture is refused (run_bad_inputs.sh always adds --png to solve).
+add_test(NAME cli_solve_labels_needs_picture COMMAND bash -c
+         "out=$(\"$0\" solve \"$1\" --robots 2 --labels 2>&1); rc=$?; echo \"$out\"; [ $rc = 2 ] && [ \"$out\" = \"polymtsp: error: --labels numbers the goals in the plan's picture: it needs --svg or --png\" ]"
+         $<TARGET_FILE:polymtsp> ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/three_cities.txt)
