@@ -3,7 +3,7 @@ find_package(GTest REQUIRED)
 add_executable(polymtsp_tests
   geometry_test.cpp io_test.cpp mesh_test.cpp paths_test.cpp solvers_test.cpp sensing_test.cpp genius_test.cpp bench_test.cpp
   outputs_test.cpp coords_test.cpp limits_test.cpp clearance_test.cpp solver_contract_test.cpp waypoints_test.cpp
-  grid_test.cpp problem_test.cpp)
+  grid_test.cpp problem_test.cpp viz_test.cpp)
 target_include_directories(polymtsp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(polymtsp_tests PRIVATE
   POLYMTSP_DATA_DIR="${POLYMTSP_DATA_DIR}" POLYMTSP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
@@ -100,3 +100,7 @@ for s in j:
 print(len(j), \"solvers ok\")
 '" $<TARGET_FILE:polymtsp>)
 set_tests_properties(cli_solvers_json PROPERTIES PASS_REGULAR_EXPRESSION "^5 solvers ok")
+# solve --labels without a picture is refused (run_bad_inputs.sh always adds --png to solve).
+add_test(NAME cli_solve_labels_needs_picture COMMAND bash -c
+         "out=$(\"$0\" solve \"$1\" --robots 2 --labels 2>&1); rc=$?; echo \"$out\"; [ $rc = 2 ] && [ \"$out\" = \"polymtsp: error: --labels numbers the goals in the plan's picture: it needs --svg or --png\" ]"
+         $<TARGET_FILE:polymtsp> ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/three_cities.txt)

@@ -4,14 +4,21 @@
 
 namespace polymtsp::viz {
 
-Scene plan_scene(const problem::Problem& pr, const problem::Solution& s, const std::string& title) {
+Scene problem_scene(const problem::Problem& pr) {
   Scene sc;
   if (pr.environment()) sc.domain = &pr.environment()->domain();
   sc.cities = pr.input_cities();
   sc.depot = pr.depot();
+  return sc;
+}
+
+Scene plan_scene(const problem::Problem& pr, const problem::Solution& s, const std::string& title) {
+  Scene sc = problem_scene(pr);
   sc.title = title;
   for (size_t i = 0; i < s.tours.size(); ++i) {
     sc.tours.push_back(s.tours[i].path);
+    auto& goals = sc.tour_goals.emplace_back();
+    for (int c : s.tours[i].cities) goals.push_back(pr.oracle_points()[c]);
     sc.tour_labels.push_back(fmt::format("robot {}: {:.2f} ({} cities)", i + 1, s.tours[i].length, s.tours[i].cities.size()));
   }
   sc.legend = {fmt::format("L = {:.3f}", s.max_length()), fmt::format("CE = {:.3f}", s.total_length()),

@@ -1,7 +1,7 @@
 #pragma once
-// The picture of a plan (paper Fig. 7 style), one home for `solve --png/--svg` and bench-report:
-// the free space, the cities, the depot, each robot's path with its length and city count, and
-// L, CE, CQ in the legend.
+// The picture of a plan (paper Fig. 7 style), one home for `solve --png/--svg`, `--frames` and
+// bench-report: the free space, the cities, the depot, each robot's path with its length and city
+// count, its goals in visit order (for --labels), and L, CE, CQ in the legend.
 #include <string>
 
 #include "polymtsp/problem/problem.hpp"
@@ -10,7 +10,11 @@
 
 namespace polymtsp::viz {
 
-/// The scene refers to `pr`'s domain: keep `pr` alive while drawing it.
+/// The map, its cities and its depot. The scene refers to `pr`'s domain: keep `pr` alive while
+/// drawing it.
+Scene problem_scene(const problem::Problem& pr);
+
+/// problem_scene plus the plan's tours, their goals in visit order and the L / CE / CQ legend.
 Scene plan_scene(const problem::Problem& pr, const problem::Solution& s, const std::string& title);
 
 }  // namespace polymtsp::viz
