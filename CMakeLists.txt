@@ -149,7 +149,8 @@ polymtsp_module(polymtsp_export
   DEPS polymtsp_problem yaml-cpp)
 
 polymtsp_module(polymtsp_solvers
-  SOURCES src/polymtsp/solvers/solver.cpp src/polymtsp/solvers/registry.cpp src/polymtsp/solvers/som/som.cpp
+  SOURCES src/polymtsp/solvers/solver.cpp src/polymtsp/solvers/registry.cpp src/polymtsp/solvers/robot_spec.cpp
+          src/polymtsp/solvers/som/som.cpp
           src/polymtsp/solvers/som/som_solver.cpp src/polymtsp/solvers/genius/geni.cpp src/polymtsp/solvers/genius/genius.cpp
           src/polymtsp/solvers/genius/genius_solver.cpp src/polymtsp/solvers/hybrid/som_genius.cpp
   DEPS polymtsp_problem)

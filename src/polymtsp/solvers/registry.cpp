@@ -117,4 +117,8 @@ nlohmann::json registry_json() {
   return all;
 }
 
+int goal_count(const SolverContext& ctx) { return ctx.goals >= 0 ? ctx.goals : ctx.oracle.city_count() - 1; }
+
+std::vector<RobotSpec> fleet_of(const SolverContext& ctx) { return ctx.fleet ? *ctx.fleet : uniform_fleet(ctx.robots); }
+
 }  // namespace polymtsp::solvers

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "polymtsp/paths/oracle.hpp"
+#include "polymtsp/solvers/robot_spec.hpp"
 #include "polymtsp/solvers/solver.hpp"
 
 namespace polymtsp::solvers {
@@ -70,7 +71,18 @@ struct SolverContext {
   uint64_t seed = 1;
   const StopCondition& stop;  ///< the run's clock and wall-clock budget
   const Observer& observer;   ///< may be empty
+  /// Goals to visit: oracle ids 1..goals (robot_spec.hpp); -1: every city but the depot
+  /// (1..oracle.city_count()-1). Use goal_count(ctx).
+  int goals = -1;
+  /// One entry per robot (size == robots); null: uniform_fleet(robots). Use fleet_of(ctx).
+  const std::vector<RobotSpec>* fleet = nullptr;
 };
+
+/// The goals of a run: oracle ids 1..goal_count(ctx).
+int goal_count(const SolverContext& ctx);
+
+/// The run's fleet: *ctx.fleet, or uniform_fleet(ctx.robots).
+std::vector<RobotSpec> fleet_of(const SolverContext& ctx);
 
 struct SolverInfo {
   std::string name;
