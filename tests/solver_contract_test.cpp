@@ -179,5 +179,5 @@ TEST(Facade, RefusesBadRequestsNamingTheField) {
   EXPECT_EQ(message(rq), "time_limit must be a positive number of seconds, got -1");
   rq.time_limit.reset();
   rq.solver = "lkh";
-  EXPECT_EQ(message(rq), "unknown solver 'lkh' (available: som-cc, som-nm, genius-fast, genius-quality, som-cc+genius)");
+  EXPECT_EQ(message(rq), "unknown solver 'lkh' (available: som-cc, som-nm, genius-fast, genius-quality, som-cc+genius, hgs)");
 }

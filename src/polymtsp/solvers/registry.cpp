@@ -8,6 +8,7 @@
 #include "polymtsp/geometry/error.hpp"
 #include "polymtsp/problem/json_fields.hpp"
 #include "polymtsp/solvers/genius/genius_solver.hpp"
+#include "polymtsp/solvers/hgs/hgs_solver.hpp"
 #include "polymtsp/solvers/hybrid/som_genius.hpp"
 #include "polymtsp/solvers/som/som_solver.hpp"
 
@@ -17,7 +18,7 @@ const std::vector<SolverInfo>& registry() {
   // One row per solver (order: the paper's SOM variants, GENIUS, then what goes beyond the paper).
   static const std::vector<SolverInfo> table = {
       som::describe_som_cc(),           som::describe_som_nm(), genius::describe_genius_fast(), genius::describe_genius_quality(),
-      hybrid::describe_som_cc_genius(),
+      hybrid::describe_som_cc_genius(), hgs::describe_hgs(),
   };
   return table;
 }

@@ -1,0 +1,113 @@
+#include "polymtsp/solvers/hgs/genetic.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "polymtsp/solvers/hgs/crossover.hpp"
+
+namespace polymtsp::solvers::hgs {
+
+Genetic::Genetic(const Instance& ins, const HgsParams& params, uint64_t seed, const StopCondition& stop, const Observer& observer)
+    : ins_(ins),
+      params_(params),
+      stop_(stop),
+      observer_(observer),
+      rng_(seed),
+      split_(ins),
+      ls_(ins, params),
+      population_(params, ins.eps()) {}
+
+std::vector<int> Genetic::random_tour() {
+  std::vector<int> t(static_cast<size_t>(ins_.goals()));
+  std::iota(t.begin(), t.end(), 1);
+  std::shuffle(t.begin(), t.end(), rng_);
+  return t;
+}
+
+// Greedy nearest neighbour from robot 0's start: the neighbour lists first, a full scan when all
+// of them are taken. The clock is polled every 64 steps; a stop leaves the rest in id order.
+std::vector<int> Genetic::nearest_neighbour_tour() {
+  const int n = ins_.goals();
+  std::vector<char> used(static_cast<size_t>(n) + 1, 0);
+  std::vector<int> t;
+  t.reserve(static_cast<size_t>(n));
+  int cur = ins_.start(0);
+  for (int step = 0; step < n; ++step) {
+    if (step % 64 == 0 && stop_.expired()) break;
+    int next = -1;
+    if (cur >= 1 && cur <= n)
+      for (int v : ins_.neighbours(cur))
+        if (!used[static_cast<size_t>(v)]) {
+          next = v;
+          break;
+        }
+    if (next < 0)
+      for (int v = 1; v <= n; ++v)
+        if (!used[static_cast<size_t>(v)] && (next < 0 || ins_.d(cur, v) < ins_.d(cur, next))) next = v;
+    used[static_cast<size_t>(next)] = 1;
+    t.push_back(next);
+    cur = next;
+  }
+  for (int v = 1; v <= n; ++v)
+    if (!used[static_cast<size_t>(v)]) t.push_back(v);
+  return t;
+}
+
+Individual Genetic::educate(const std::vector<int>& tour) {
+  Routes s(ins_, split_.split(tour));
+  if (!ls_.run(s, rng_, stop_)) stopped_ = true;
+  return Individual::from(s);
+}
+
+void Genetic::consider(const Individual& ind) {
+  if (!best_ || better(ind, *best_, ins_.eps())) {
+    best_ = ind;
+    since_best_ = 0;
+  } else {
+    ++since_best_;
+  }
+}
+
+bool Genetic::initial_population() {
+  for (int i = 0; i < params_.population; ++i) {
+    Individual ind = educate(i == 0 && !best_ ? nearest_neighbour_tour() : random_tour());
+    consider(ind);
+    population_.add(std::move(ind));
+    if (stopped_) return false;
+  }
+  return true;
+}
+
+Individual Genetic::run(SolveStatus& status, int& iterations) {
+  status = SolveStatus::IterationLimit;
+  iterations = 0;
+  if (initial_population()) {
+    for (; iterations < params_.iterations; ++iterations) {
+      if (stop_.expired()) {
+        stopped_ = true;
+        break;
+      }
+      const Individual& a = population_.select(rng_);
+      const Individual& b = population_.select(rng_);
+      Individual child = educate(order_crossover(a.tour, b.tour, rng_));
+      consider(child);
+      population_.add(std::move(child));
+      if (stopped_) break;
+      if (observer_) {
+        Snapshot snap;
+        snap.iteration = iterations + 1;
+        snap.elapsed_s = stop_.elapsed();
+        observer_(snap);
+      }
+      if (since_best_ >= params_.restart_after) {
+        population_.clear();
+        since_best_ = 0;
+        if (!initial_population()) break;
+      }
+    }
+  }
+  if (stopped_) status = SolveStatus::TimeLimit;
+  return *best_;
+}
+
+}  // namespace polymtsp::solvers::hgs

@@ -1,0 +1,94 @@
+#include "polymtsp/solvers/hgs/hgs_solver.hpp"
+
+#include <limits>
+
+#include "polymtsp/solvers/hgs/genetic.hpp"
+
+namespace polymtsp::solvers::hgs {
+
+std::vector<ParamSpec> param_specs(const HgsParams& d) {
+  constexpr double kMax = std::numeric_limits<int>::max();
+  return {
+      {"iterations",
+       ParamType::Integer,
+       0,
+       kMax,
+       d.iterations,
+       "iterations",
+       "offspring generated (crossover, Split, local search); the deterministic budget",
+       {}},
+      {"population", ParamType::Integer, 2, 10000, d.population, "individuals", "minimum population size mu", {}},
+      {"generation",
+       ParamType::Integer,
+       1,
+       10000,
+       d.generation,
+       "individuals",
+       "offspring added before survivor selection cuts back to mu",
+       {}},
+      {"elite", ParamType::Integer, 0, 10000, d.elite, "individuals", "members the biased fitness protects by cost", {}},
+      {"close", ParamType::Integer, 1, 10000, d.close, "individuals", "nearest members averaged for the diversity", {}},
+      {"granularity", ParamType::Integer, 1, kMax, d.granularity, "goals", "neighbour list length of each goal", {}},
+      {"restart_after",
+       ParamType::Integer,
+       1,
+       kMax,
+       d.restart_after,
+       "iterations",
+       "new population (best kept) after this many offspring without a better best",
+       {}},
+      {"penalty", ParamType::Real, 0, 1e9, d.penalty, "", "weight of a battery-limit excess time in a route's cost", {}},
+      {"focus", ParamType::Integer, 0, 1, d.focus, "", "1: relocate the longest route's goals to every position", {}},
+  };
+}
+
+HgsParams params_from(const ParamValues& v) {
+  HgsParams p;
+  p.iterations = v.integer("iterations");
+  p.population = v.integer("population");
+  p.generation = v.integer("generation");
+  p.elite = v.integer("elite");
+  p.close = v.integer("close");
+  p.granularity = v.integer("granularity");
+  p.restart_after = v.integer("restart_after");
+  p.penalty = v.real("penalty");
+  p.focus = v.integer("focus");
+  return p;
+}
+
+namespace {
+
+std::vector<std::vector<int>> id_order_runs(int goals, int k) {
+  std::vector<std::vector<int>> tours(static_cast<size_t>(k));
+  for (int g = 1; g <= goals; ++g) tours[static_cast<size_t>(static_cast<long long>(g - 1) * k / goals)].push_back(g);
+  return tours;
+}
+
+}  // namespace
+
+SolveResult solve(const SolverContext& ctx, const HgsParams& params) {
+  const int n = goal_count(ctx);
+  check_robots(ctx.robots, n);
+  SolveResult res;
+  const std::optional<Instance> ins =
+      Instance::build(ctx.oracle, ctx.scale, n, fleet_of(ctx), params.granularity, params.penalty, ctx.stop);
+  if (!ins) {
+    res.status = SolveStatus::TimeLimit;
+    res.tours = id_order_runs(n, ctx.robots);
+    return res;
+  }
+  Genetic ga(*ins, params, ctx.seed, ctx.stop, ctx.observer);
+  const Individual best = ga.run(res.status, res.iterations);
+  res.tours = best.routes;
+  return res;
+}
+
+SolverInfo describe_hgs() {
+  return {"hgs",
+          "hybrid genetic search for the min-max mTSP: giant tours, exact min-max Split, OX, granular local search, "
+          "broken-pairs diversity",
+          param_specs(HgsParams{}), false,
+          [](const SolverContext& ctx, const ParamValues& v) { return solve(ctx, params_from(v)); }};
+}
+
+}  // namespace polymtsp::solvers::hgs

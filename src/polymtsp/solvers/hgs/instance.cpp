@@ -1,0 +1,85 @@
+#include "polymtsp/solvers/hgs/instance.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "polymtsp/geometry/error.hpp"
+#include "polymtsp/problem/problem.hpp"
+
+namespace polymtsp::solvers::hgs {
+
+double Instance::memory_mb(int ids) {
+  const double pairs = static_cast<double>(ids) * ids;
+  return pairs * sizeof(float) / (1024.0 * 1024.0);
+}
+
+namespace {
+
+// Refuses a matrix above the project's memory limit before allocating it.
+void check_memory(int ids) {
+  const double need = Instance::memory_mb(ids), limit = problem::memory_limit_mb();
+  if (need > limit)
+    throw InputError(fmt::format(
+        "problem too large for HGS: its distance matrix needs about {:.0f} MB ({} cities x {} x 4 bytes), above the limit "
+        "of {:.0f} MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)",
+        need, ids, ids, limit));
+}
+
+}  // namespace
+
+std::optional<Instance> Instance::build(const paths::Oracle& oracle, double scale, int goals, std::vector<RobotSpec> fleet,
+                                        int granularity, double penalty, const StopCondition& stop) {
+  Instance ins;
+  ins.goals_ = goals;
+  ins.scale_ = scale;
+  ins.penalty_ = penalty;
+  ins.fleet_ = std::move(fleet);
+  const int m = oracle.city_count();
+  ins.ids_ = m + 1;
+  check_memory(ins.ids_);
+  const size_t w = static_cast<size_t>(ins.ids_);
+  ins.dist_.assign(w * w, 0.0f);
+  double longest = 0;
+  for (int a = 0; a < m; ++a) {
+    if (stop.expired()) return std::nullopt;
+    for (int b = a + 1; b < m; ++b) {
+      const double dab = oracle.city_distance(a, b);
+      longest = std::max(longest, dab);
+      ins.dist_[a * w + b] = ins.dist_[b * w + a] = static_cast<float>(dab);
+    }
+  }
+  double slowest = 1e300;
+  for (const RobotSpec& r : ins.fleet_) slowest = std::min(slowest, r.speed);
+  // Sums of up to n floats carry a relative error ~n x 6e-8; below this a change is noise.
+  ins.eps_ = 1e-9 * std::max(1.0, longest) * scale / slowest;
+
+  // Granular neighbour lists (Toth & Vigo 2003; Vidal 2022 §3.3): the nearest goals only.
+  const int g = std::min(granularity, goals - 1);
+  ins.neighbours_.assign(static_cast<size_t>(goals) + 1, {});
+  std::vector<int> others(static_cast<size_t>(std::max(goals - 1, 0)));
+  for (int u = 1; u <= goals; ++u) {
+    if (stop.expired()) return std::nullopt;
+    others.clear();
+    for (int v = 1; v <= goals; ++v)
+      if (v != u) others.push_back(v);
+    auto closer = [&](int a, int b) { return ins.d(u, a) < ins.d(u, b) || (ins.d(u, a) == ins.d(u, b) && a < b); };
+    if (g > 0) {
+      std::nth_element(others.begin(), others.begin() + (g - 1), others.end(), closer);
+      std::sort(others.begin(), others.begin() + g, closer);
+    }
+    ins.neighbours_[static_cast<size_t>(u)].assign(others.begin(), others.begin() + std::max(g, 0));
+  }
+  return ins;
+}
+
+double Instance::cost(int r, double length) const {
+  const RobotSpec& rs = fleet_[static_cast<size_t>(r)];
+  const double world = length * scale_;
+  double c = world / rs.speed;
+  if (world > rs.max_length) c += penalty_ * (world - rs.max_length) / rs.speed;
+  return c;
+}
+
+}  // namespace polymtsp::solvers::hgs

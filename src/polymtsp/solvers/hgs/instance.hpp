@@ -1,0 +1,61 @@
+#pragma once
+// The data every HGS step reads: the goals, the fleet, a cached distance matrix and the
+// granular neighbour lists. Built once per run; `stop` is polled per matrix row.
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "polymtsp/paths/oracle.hpp"
+#include "polymtsp/solvers/robot_spec.hpp"
+#include "polymtsp/solvers/solver.hpp"
+
+namespace polymtsp::solvers::hgs {
+
+/// Distances between all oracle ids of a run (depot, goals, robot terminals) stored as float:
+/// 4 bytes per pair, 144 MB at 6000 cities. The search only compares and sums them in double;
+/// the plan's lengths are recomputed in double from the oracle by the facade (build_solution),
+/// so rounding to float can only make the search rank two nearly equal routes wrongly, never
+/// misreport a length. One extra id (open_end()) is at distance 0 from every id: the end of an
+/// open route, so that open and closed routes share one formula.
+class Instance {
+ public:
+  /// Builds the matrix and the lists; nullopt when `stop` expires first. `granularity` >= 1.
+  static std::optional<Instance> build(const paths::Oracle& oracle, double scale, int goals, std::vector<RobotSpec> fleet,
+                                       int granularity, double penalty, const StopCondition& stop);
+
+  /// Memory the matrix needs for `ids` oracle ids, MB.
+  static double memory_mb(int ids);
+
+  int goals() const { return goals_; }  ///< goals are ids 1..goals()
+  int robots() const { return static_cast<int>(fleet_.size()); }
+  const RobotSpec& robot(int r) const { return fleet_[static_cast<size_t>(r)]; }
+  int start(int r) const { return fleet_[static_cast<size_t>(r)].start; }
+  /// The end id of robot r's route: its fixed end, or open_end().
+  int end(int r) const { return fleet_[static_cast<size_t>(r)].open() ? open_end() : fleet_[static_cast<size_t>(r)].end; }
+  int open_end() const { return ids_ - 1; }
+
+  double d(int a, int b) const { return dist_[static_cast<size_t>(a) * static_cast<size_t>(ids_) + static_cast<size_t>(b)]; }
+
+  /// Cost of robot r driving a route of `length` map units: its time (length x scale / speed, s)
+  /// plus penalty x the time of the battery-limit excess. Nondecreasing in length.
+  double cost(int r, double length) const;
+
+  /// The goals nearest to goal g (at most `granularity`), nearest first.
+  const std::vector<int>& neighbours(int g) const { return neighbours_[static_cast<size_t>(g)]; }
+
+  /// A length the search treats as zero (rounding of sums of floats), map units scaled to time.
+  double eps() const { return eps_; }
+
+ private:
+  Instance() = default;
+  int goals_ = 0;
+  int ids_ = 0;  ///< oracle ids + the open end
+  double scale_ = 1;
+  double penalty_ = 0;
+  double eps_ = 0;
+  std::vector<RobotSpec> fleet_;
+  std::vector<float> dist_;
+  std::vector<std::vector<int>> neighbours_;
+};
+
+}  // namespace polymtsp::solvers::hgs

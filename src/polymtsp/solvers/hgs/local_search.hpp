@@ -1,0 +1,43 @@
+#pragma once
+// Granular local search (Vidal 2022 §3.3-3.4): for each goal u and each goal v of u's neighbour
+// list, the moves that put u next to v (relocate and inter-route or-opt, swap, 2-opt*, intra-route
+// or-opt and 2-opt), first improvement, until no move improves; then the focus step on the
+// longest route. Acceptance is min-max aware and lexicographic: a move is taken when it lowers
+// the longest route cost over all routes, or keeps it and lowers the total cost (so the longest
+// route never grows; routes off the critical one are shortened for the tie-break).
+#include <cstdint>
+#include <random>
+
+#include "polymtsp/solvers/hgs/moves/moves.hpp"
+#include "polymtsp/solvers/hgs/params.hpp"
+#include "polymtsp/solvers/solver.hpp"
+
+namespace polymtsp::solvers::hgs {
+
+class LocalSearch {
+ public:
+  LocalSearch(const Instance& ins, const HgsParams& params) : ins_(ins), params_(params) {}
+
+  /// Improves `s` to a local optimum; false when `stop` expired first (s is then valid, partly
+  /// improved). Goals are scanned in an order drawn from `rng`.
+  bool run(Routes& s, std::mt19937_64& rng, const StopCondition& stop);
+
+  /// The acceptance rule for a move changing routes a and b (a == b: one route) to `len`.
+  bool accepts(const Routes& s, int a, int b, const Lengths& len) const;
+
+ private:
+  bool granular_pass(Routes& s, const StopCondition& stop, bool& stopped);
+  bool moves_around(Routes& s, int u, int v);
+  bool same_route_moves(Routes& s, int u, int v);
+  bool other_route_moves(Routes& s, int u, int v);
+  bool into_empty_route(Routes& s, int u);
+  bool focus_on_longest(Routes& s, const StopCondition& stop, bool& stopped);
+  template <class Move>
+  bool try_move(Routes& s, int a, int b, const Move& m);
+
+  const Instance& ins_;
+  const HgsParams& params_;
+  std::vector<int> order_;
+};
+
+}  // namespace polymtsp::solvers::hgs

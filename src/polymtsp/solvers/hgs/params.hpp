@@ -1,0 +1,36 @@
+#pragma once
+// Every parameter of the hybrid genetic search (HGS) in one place, with its default, unit and
+// limits. The registry row (hgs_solver.cpp) builds its schema from these defaults, so a default
+// lives here only.
+#include <cstdint>
+
+namespace polymtsp::solvers::hgs {
+
+struct HgsParams {
+  /// Offspring generated (crossover + Split + local search each), iterations, >= 0. The
+  /// deterministic budget: the same input, seed and iterations give the same plan. A time
+  /// limit stops earlier (then the status is time_limit).
+  int iterations = 3000;
+  /// Minimum population size mu (Vidal 2012 §4), individuals, >= 2.
+  int population = 25;
+  /// Generation size lambda: offspring added before survivor selection cuts back to mu,
+  /// individuals, >= 1.
+  int generation = 40;
+  /// Elite individuals protected by the biased fitness (cost rank dominates), >= 0, < population.
+  int elite = 4;
+  /// Closest individuals averaged for the diversity contribution (broken-pairs distance), >= 1.
+  int close = 5;
+  /// Granularity: each goal's neighbour list holds its `granularity` nearest goals, >= 1.
+  int granularity = 20;
+  /// Restart (keep the best, draw a new population) after this many offspring without a better
+  /// best solution, iterations, >= 1.
+  int restart_after = 1500;
+  /// Penalty weight on a battery-limit excess: route cost = time + penalty x excess time
+  /// (excess length x scale / speed), dimensionless, >= 0.
+  double penalty = 100;
+  /// 1: after each granular descent, try every relocation of the longest route's goals into
+  /// every position of the other routes (focus on the longest route); 0: granular moves only.
+  int focus = 1;
+};
+
+}  // namespace polymtsp::solvers::hgs

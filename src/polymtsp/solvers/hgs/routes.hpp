@@ -1,0 +1,68 @@
+#pragma once
+// A solution under local search: one route of goal ids per robot with the data that makes a
+// move's evaluation O(1): each goal's route and position, the length from the route's start to
+// each position (prefix sums), each route's length and cost, and the three costliest routes (the
+// longest route time over all routes but two, for min-max acceptance).
+#include <array>
+#include <vector>
+
+#include "polymtsp/solvers/hgs/instance.hpp"
+
+namespace polymtsp::solvers::hgs {
+
+class Routes {
+ public:
+  Routes(const Instance& ins, std::vector<std::vector<int>> routes);
+
+  const Instance& instance() const { return *ins_; }
+  int count() const { return static_cast<int>(routes_.size()); }
+  const std::vector<int>& route(int r) const { return routes_[static_cast<size_t>(r)]; }
+  const std::vector<std::vector<int>>& all() const { return routes_; }
+  int size(int r) const { return static_cast<int>(routes_[static_cast<size_t>(r)].size()); }
+  int route_of(int g) const { return route_of_[static_cast<size_t>(g)]; }
+  int pos_of(int g) const { return pos_of_[static_cast<size_t>(g)]; }
+
+  /// The id at position p of route r: p = -1 is the start, p = size(r) the end (open_end() for
+  /// an open route), else a goal.
+  int at(int r, int p) const {
+    if (p < 0) return ins_->start(r);
+    if (p >= size(r)) return ins_->end(r);
+    return routes_[static_cast<size_t>(r)][static_cast<size_t>(p)];
+  }
+  /// Length from the start to position p (p = -1: 0; p = size(r): the route length).
+  double prefix(int r, int p) const {
+    if (p < 0) return 0;
+    if (p >= size(r)) return length(r);
+    return prefix_[static_cast<size_t>(r)][static_cast<size_t>(p)];
+  }
+  double length(int r) const { return length_[static_cast<size_t>(r)]; }
+  double cost(int r) const { return cost_[static_cast<size_t>(r)]; }
+  /// max over routes of cost (the objective) and the sum of costs (the tie-break).
+  double max_cost() const { return cost(top_[0]); }
+  double total_cost() const { return total_; }
+  /// The costliest route other than a and b (-1 when there is none).
+  double max_cost_except(int a, int b) const;
+  int longest() const { return top_[0]; }
+  /// A route without goals, or -1.
+  int empty_route() const;
+
+  /// Replaces route r's goals and refreshes its data (O(size)); call finish() after the last.
+  void set_route(int r, std::vector<int> goals);
+  /// Refreshes the three costliest routes and the total (O(k)).
+  void finish();
+
+ private:
+  void refresh(int r);
+  const Instance* ins_;
+  std::vector<std::vector<int>> routes_;
+  std::vector<std::vector<double>> prefix_;
+  std::vector<double> length_, cost_;
+  std::vector<int> route_of_, pos_of_;
+  std::array<int, 3> top_{{0, -1, -1}};
+  double total_ = 0;
+};
+
+/// Length of a route of robot r through `goals`, recomputed from the matrix (tests, checks).
+double route_length(const Instance& ins, int r, const std::vector<int>& goals);
+
+}  // namespace polymtsp::solvers::hgs
