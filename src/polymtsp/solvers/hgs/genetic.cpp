@@ -17,33 +17,38 @@ Genetic::Genetic(const Instance& ins, const HgsParams& params, uint64_t seed, co
       ls_(ins, params),
       population_(params, ins.eps()) {}
 
-std::vector<int> Genetic::random_tour() {
-  std::vector<int> t(static_cast<size_t>(ins_.goals()));
-  std::iota(t.begin(), t.end(), 1);
-  std::shuffle(t.begin(), t.end(), rng_);
-  return t;
-}
-
-// Greedy nearest neighbour from robot 0's start: the neighbour lists first, a full scan when all
-// of them are taken. The clock is polled every 64 steps; a stop leaves the rest in id order.
-std::vector<int> Genetic::nearest_neighbour_tour() {
+// Nearest neighbour from robot 0's start over the neighbour lists (a full scan when all of them
+// are taken). Randomised (`noise` in [0, 1)): each step takes the second nearest free goal with
+// probability `noise`, so that the initial population differs while starting from short tours
+// (a local search from a random permutation costs ~10 times more moves). The clock is polled
+// every 64 steps; a stop leaves the rest in id order.
+std::vector<int> Genetic::nearest_neighbour_tour(double noise) {
   const int n = ins_.goals();
   std::vector<char> used(static_cast<size_t>(n) + 1, 0);
   std::vector<int> t;
   t.reserve(static_cast<size_t>(n));
+  std::uniform_real_distribution<double> coin(0, 1);
   int cur = ins_.start(0);
+  if (noise > 0) cur = std::uniform_int_distribution<int>(1, n)(rng_);
   for (int step = 0; step < n; ++step) {
     if (step % 64 == 0 && stop_.expired()) break;
     int next = -1;
-    if (cur >= 1 && cur <= n)
-      for (int v : ins_.neighbours(cur))
-        if (!used[static_cast<size_t>(v)]) {
-          next = v;
-          break;
-        }
-    if (next < 0)
-      for (int v = 1; v <= n; ++v)
-        if (!used[static_cast<size_t>(v)] && (next < 0 || ins_.d(cur, v) < ins_.d(cur, next))) next = v;
+    if (step > 0 || noise == 0) {
+      const bool second = noise > 0 && coin(rng_) < noise;
+      bool skipped = !second;
+      if (cur >= 1 && cur <= n)
+        for (int v : ins_.neighbours(cur))
+          if (!used[static_cast<size_t>(v)]) {
+            next = v;
+            if (skipped) break;
+            skipped = true;
+          }
+      if (next < 0)
+        for (int v = 1; v <= n; ++v)
+          if (!used[static_cast<size_t>(v)] && (next < 0 || ins_.d(cur, v) < ins_.d(cur, next))) next = v;
+    } else {
+      next = cur;
+    }
     used[static_cast<size_t>(next)] = 1;
     t.push_back(next);
     cur = next;
@@ -70,7 +75,7 @@ void Genetic::consider(const Individual& ind) {
 
 bool Genetic::initial_population() {
   for (int i = 0; i < params_.population; ++i) {
-    Individual ind = educate(i == 0 && !best_ ? nearest_neighbour_tour() : random_tour());
+    Individual ind = educate(nearest_neighbour_tour(i == 0 && !best_ ? 0.0 : params_.init_noise));
     consider(ind);
     population_.add(std::move(ind));
     if (stopped_) return false;

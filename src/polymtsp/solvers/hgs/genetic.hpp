@@ -1,6 +1,7 @@
 #pragma once
 // The HGS main loop (Vidal et al. 2012 §4; Vidal 2022 Algorithm 1): an initial population of
-// educated individuals (the first from a nearest-neighbour tour, the others random tours), then
+// educated individuals (the first from the nearest-neighbour tour, the others from randomised
+// nearest-neighbour tours), then
 // per iteration two parents by tournament, order crossover, Split, local search (education),
 // insertion and survivor selection; a restart (new population, best kept) after `restart_after`
 // iterations without a better best solution.
@@ -27,8 +28,7 @@ class Genetic {
   Individual educate(const std::vector<int>& tour);
 
  private:
-  std::vector<int> nearest_neighbour_tour();
-  std::vector<int> random_tour();
+  std::vector<int> nearest_neighbour_tour(double noise);
   bool initial_population();
   void consider(const Individual& ind);
 

@@ -38,6 +38,14 @@ std::vector<ParamSpec> param_specs(const HgsParams& d) {
        "new population (best kept) after this many offspring without a better best",
        {}},
       {"penalty", ParamType::Real, 0, 1e9, d.penalty, "", "weight of a battery-limit excess time in a route's cost", {}},
+      {"init_noise",
+       ParamType::Real,
+       0,
+       1,
+       d.init_noise,
+       "",
+       "initial tours: probability of taking the second nearest free goal per step",
+       {}},
       {"focus", ParamType::Integer, 0, 1, d.focus, "", "1: relocate the longest route's goals to every position", {}},
   };
 }
@@ -52,6 +60,7 @@ HgsParams params_from(const ParamValues& v) {
   p.granularity = v.integer("granularity");
   p.restart_after = v.integer("restart_after");
   p.penalty = v.real("penalty");
+  p.init_noise = v.real("init_noise");
   p.focus = v.integer("focus");
   return p;
 }

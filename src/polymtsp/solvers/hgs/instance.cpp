@@ -36,6 +36,10 @@ std::optional<Instance> Instance::build(const paths::Oracle& oracle, double scal
   ins.scale_ = scale;
   ins.penalty_ = penalty;
   ins.fleet_ = std::move(fleet);
+  for (const RobotSpec& r : ins.fleet_) {
+    ins.time_per_length_.push_back(scale / r.speed);
+    ins.limit_.push_back(r.max_length / scale);
+  }
   const int m = oracle.city_count();
   ins.ids_ = m + 1;
   check_memory(ins.ids_);
@@ -72,14 +76,6 @@ std::optional<Instance> Instance::build(const paths::Oracle& oracle, double scal
     ins.neighbours_[static_cast<size_t>(u)].assign(others.begin(), others.begin() + std::max(g, 0));
   }
   return ins;
-}
-
-double Instance::cost(int r, double length) const {
-  const RobotSpec& rs = fleet_[static_cast<size_t>(r)];
-  const double world = length * scale_;
-  double c = world / rs.speed;
-  if (world > rs.max_length) c += penalty_ * (world - rs.max_length) / rs.speed;
-  return c;
 }
 
 }  // namespace polymtsp::solvers::hgs

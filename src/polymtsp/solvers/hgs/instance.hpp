@@ -38,7 +38,11 @@ class Instance {
 
   /// Cost of robot r driving a route of `length` map units: its time (length x scale / speed, s)
   /// plus penalty x the time of the battery-limit excess. Nondecreasing in length.
-  double cost(int r, double length) const;
+  double cost(int r, double length) const {
+    const size_t i = static_cast<size_t>(r);
+    const double c = length * time_per_length_[i];
+    return length <= limit_[i] ? c : c + penalty_ * (length - limit_[i]) * time_per_length_[i];
+  }
 
   /// The goals nearest to goal g (at most `granularity`), nearest first.
   const std::vector<int>& neighbours(int g) const { return neighbours_[static_cast<size_t>(g)]; }
@@ -54,6 +58,8 @@ class Instance {
   double penalty_ = 0;
   double eps_ = 0;
   std::vector<RobotSpec> fleet_;
+  std::vector<double> time_per_length_;  ///< scale / speed per robot, s per map unit
+  std::vector<double> limit_;            ///< max_length / scale per robot, map units (may be inf)
   std::vector<float> dist_;
   std::vector<std::vector<int>> neighbours_;
 };

@@ -69,7 +69,10 @@ bool LocalSearch::granular_pass(Routes& s, const StopCondition& stop, bool& stop
       stopped = true;
       return improved;
     }
-    for (int v : ins_.neighbours(u)) improved |= moves_around(s, u, v);
+    const long last = tested_[static_cast<size_t>(u)];
+    tested_[static_cast<size_t>(u)] = s.clock();
+    for (int v : ins_.neighbours(u))
+      if (last < 0 || s.changed(s.route_of(u)) > last || s.changed(s.route_of(v)) > last) improved |= moves_around(s, u, v);
     improved |= into_empty_route(s, u);
   }
   return improved;
@@ -101,6 +104,7 @@ bool LocalSearch::run(Routes& s, std::mt19937_64& rng, const StopCondition& stop
   order_.resize(static_cast<size_t>(ins_.goals()));
   std::iota(order_.begin(), order_.end(), 1);
   std::shuffle(order_.begin(), order_.end(), rng);
+  tested_.assign(order_.size() + 1, -1);
   bool stopped = false;
   while (true) {
     bool improved = granular_pass(s, stop, stopped);

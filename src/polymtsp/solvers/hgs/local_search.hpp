@@ -38,6 +38,7 @@ class LocalSearch {
   const Instance& ins_;
   const HgsParams& params_;
   std::vector<int> order_;
+  std::vector<long> tested_;  ///< Routes::clock() when each goal was last scanned (-1: never)
 };
 
 }  // namespace polymtsp::solvers::hgs

@@ -21,13 +21,16 @@ struct HgsParams {
   /// Closest individuals averaged for the diversity contribution (broken-pairs distance), >= 1.
   int close = 5;
   /// Granularity: each goal's neighbour list holds its `granularity` nearest goals, >= 1.
-  int granularity = 20;
+  int granularity = 12;
   /// Restart (keep the best, draw a new population) after this many offspring without a better
   /// best solution, iterations, >= 1.
   int restart_after = 1500;
   /// Penalty weight on a battery-limit excess: route cost = time + penalty x excess time
   /// (excess length x scale / speed), dimensionless, >= 0.
   double penalty = 100;
+  /// Initial tours: randomised nearest neighbour taking the second nearest free goal with this
+  /// probability per step, in [0, 1].
+  double init_noise = 0.3;
   /// 1: after each granular descent, try every relocation of the longest route's goals into
   /// every position of the other routes (focus on the longest route); 0: granular moves only.
   int focus = 1;

@@ -11,6 +11,7 @@ double route_length(const Instance& ins, int r, const std::vector<int>& goals) {
 
 Routes::Routes(const Instance& ins, std::vector<std::vector<int>> routes)
     : ins_(&ins), routes_(std::move(routes)), prefix_(routes_.size()), length_(routes_.size()), cost_(routes_.size()) {
+  changed_.assign(routes_.size(), 0);
   route_of_.assign(static_cast<size_t>(ins.goals()) + 1, -1);
   pos_of_.assign(static_cast<size_t>(ins.goals()) + 1, -1);
   for (int r = 0; r < count(); ++r) refresh(r);
@@ -37,6 +38,7 @@ void Routes::refresh(int r) {
 
 void Routes::set_route(int r, std::vector<int> goals) {
   routes_[static_cast<size_t>(r)] = std::move(goals);
+  changed_[static_cast<size_t>(r)] = ++clock_;
   refresh(r);
 }
 

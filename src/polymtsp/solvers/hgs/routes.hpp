@@ -46,6 +46,11 @@ class Routes {
   /// A route without goals, or -1.
   int empty_route() const;
 
+  /// A counter raised by every set_route, and its value at route r's last change: a goal whose
+  /// routes did not change since it was last scanned need not be scanned again (Vidal 2022 §3.4).
+  long clock() const { return clock_; }
+  long changed(int r) const { return changed_[static_cast<size_t>(r)]; }
+
   /// Replaces route r's goals and refreshes its data (O(size)); call finish() after the last.
   void set_route(int r, std::vector<int> goals);
   /// Refreshes the three costliest routes and the total (O(k)).
@@ -60,6 +65,8 @@ class Routes {
   std::vector<int> route_of_, pos_of_;
   std::array<int, 3> top_{{0, -1, -1}};
   double total_ = 0;
+  long clock_ = 0;
+  std::vector<long> changed_;
 };
 
 /// Length of a route of robot r through `goals`, recomputed from the matrix (tests, checks).

@@ -1,0 +1,243 @@
+// HGS (issue 15): the exact min-max Split against brute force, every operator's O(1) evaluation
+// against the recomputed lengths, optimality on tiny fleet instances, determinism, time limit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <random>
+
+#include "polymtsp/paths/oracle.hpp"
+#include "polymtsp/solvers/hgs/hgs_solver.hpp"
+#include "polymtsp/solvers/hgs/moves/moves.hpp"
+#include "polymtsp/solvers/hgs/split.hpp"
+
+using namespace polymtsp;
+using namespace polymtsp::solvers;
+using namespace polymtsp::solvers::hgs;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// `goals` random goals (ids 1..goals) after a depot (id 0), then `extra` terminal points.
+paths::EuclideanOracle random_oracle(int goals, int extra, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 100);
+  std::vector<geometry::Point> p(static_cast<size_t>(1 + goals + extra));
+  for (auto& q : p) q = {u(rng), u(rng)};
+  return paths::EuclideanOracle(p);
+}
+
+// A mixed fleet on ids goals+1..: starts away from the depot, open and fixed ends, speeds, and
+// a battery limit on one robot.
+std::vector<RobotSpec> mixed_fleet(int goals, int k) {
+  std::vector<RobotSpec> f(static_cast<size_t>(k));
+  for (int r = 0; r < k; ++r) {
+    RobotSpec& s = f[static_cast<size_t>(r)];
+    s.start = r == 0 ? 0 : goals + r;
+    s.end = r % 3 == 0 ? s.start : r % 3 == 1 ? kOpenEnd : goals + k;
+    s.speed = 1.0 + 0.5 * r;
+    s.max_length = r == 1 ? 150.0 : kInf;
+  }
+  return f;
+}
+
+Instance instance_of(const paths::Oracle& o, int goals, std::vector<RobotSpec> fleet, double scale = 1.0) {
+  const StopCondition stop;
+  return *Instance::build(o, scale, goals, std::move(fleet), 5, 100, stop);
+}
+
+double max_cost(const Instance& ins, const std::vector<std::vector<int>>& routes) {
+  double m = 0;
+  for (int r = 0; r < ins.robots(); ++r) m = std::max(m, ins.cost(r, route_length(ins, r, routes[static_cast<size_t>(r)])));
+  return m;
+}
+
+// Brute force: every way to cut `tour` into k consecutive (possibly empty) segments.
+double best_split(const Instance& ins, const std::vector<int>& tour) {
+  const int n = static_cast<int>(tour.size()), k = ins.robots();
+  double best = kInf;
+  std::vector<int> cut(static_cast<size_t>(k) + 1, 0);
+  cut[static_cast<size_t>(k)] = n;
+  std::function<void(int)> rec = [&](int r) {
+    if (r == k) {
+      double m = 0;
+      for (int q = 0; q < k; ++q) {
+        std::vector<int> seg(tour.begin() + cut[static_cast<size_t>(q)], tour.begin() + cut[static_cast<size_t>(q) + 1]);
+        m = std::max(m, ins.cost(q, route_length(ins, q, seg)));
+      }
+      best = std::min(best, m);
+      return;
+    }
+    for (int c = cut[static_cast<size_t>(r) - 1]; c <= n; ++c) cut[static_cast<size_t>(r)] = c, rec(r + 1);
+  };
+  rec(1);
+  return best;
+}
+
+}  // namespace
+
+TEST(HgsSplit, EqualsBruteForceOnRandomPermutations) {
+  std::mt19937_64 rng(5);
+  int checked = 0;
+  for (int n = 1; n <= 10; ++n)
+    for (int k = 1; k <= 4; ++k)
+      for (bool uniform : {true, false}) {
+        const paths::EuclideanOracle o = random_oracle(n, k + 1, 100 * n + k);
+        const Instance ins = instance_of(o, n, uniform ? uniform_fleet(k) : mixed_fleet(n, k), uniform ? 1.0 : 0.5);
+        Split split(ins);
+        for (int trial = 0; trial < 5; ++trial) {
+          std::vector<int> tour(static_cast<size_t>(n));
+          std::iota(tour.begin(), tour.end(), 1);
+          std::shuffle(tour.begin(), tour.end(), rng);
+          const auto routes = split.split(tour);
+          ASSERT_EQ(routes.size(), static_cast<size_t>(k));
+          std::vector<int> joined;
+          for (const auto& r : routes) joined.insert(joined.end(), r.begin(), r.end());
+          EXPECT_EQ(joined, tour) << "the routes are the tour cut in order";
+          const double brute = best_split(ins, tour);
+          EXPECT_NEAR(split.bound(), brute, 1e-9 * brute) << "n " << n << " k " << k;
+          EXPECT_NEAR(max_cost(ins, routes), brute, 1e-9 * brute) << "n " << n << " k " << k;
+          ++checked;
+        }
+      }
+  EXPECT_EQ(checked, 400);
+}
+
+namespace {
+
+// Random routes over a mixed fleet (some empty), and a check that a move's evaluation equals
+// the lengths recomputed after applying it.
+struct MoveCheck {
+  paths::EuclideanOracle oracle = random_oracle(30, 5, 9);
+  Instance ins = instance_of(oracle, 30, mixed_fleet(30, 4));
+  std::mt19937_64 rng{11};
+
+  Routes random_routes() {
+    std::vector<int> g(30);
+    std::iota(g.begin(), g.end(), 1);
+    std::shuffle(g.begin(), g.end(), rng);
+    std::vector<std::vector<int>> r(4);
+    for (int x : g) r[std::uniform_int_distribution<size_t>(0, 2)(rng)].push_back(x);  // route 3 stays empty
+    return Routes(ins, r);
+  }
+  int pick(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
+
+  template <class Move>
+  void check(const Routes& s, const Move& m, int a, int b) {
+    const Lengths predicted = evaluate(s, m);
+    Routes after = s;
+    apply(after, m);
+    after.finish();
+    EXPECT_NEAR(predicted.a, route_length(ins, a, after.route(a)), 1e-9);
+    if (b != a) {
+      EXPECT_NEAR(predicted.b, route_length(ins, b, after.route(b)), 1e-9);
+    }
+    int goals = 0;
+    for (int r = 0; r < after.count(); ++r) goals += after.size(r);
+    EXPECT_EQ(goals, 30);
+  }
+};
+
+}  // namespace
+
+TEST(HgsMoves, EvaluationEqualsRecomputedLengths) {
+  MoveCheck t;
+  int checked[5] = {0, 0, 0, 0, 0};
+  for (int trial = 0; trial < 400; ++trial) {
+    const Routes s = t.random_routes();
+    const int a = t.pick(0, 2), b = (a + t.pick(1, 3)) % 4;  // b != a, possibly the empty route
+    const int na = s.size(a), nb = s.size(b);
+    if (na >= 1) {
+      const int c = t.pick(1, std::min(3, na)), i = t.pick(0, na - c);
+      t.check(s, Relocate{a, i, c, b, t.pick(-1, nb - 1), t.pick(0, 1) == 1}, a, b), ++checked[0];
+      if (nb >= 1) t.check(s, Swap{a, t.pick(0, na - 1), b, t.pick(0, nb - 1)}, a, b), ++checked[1];
+    }
+    t.check(s, TwoOptStar{a, t.pick(-1, na - 1), b, t.pick(-1, nb - 1)}, a, b), ++checked[2];
+    if (na >= 2) {
+      const int c = t.pick(1, std::min(3, na - 1)), i = t.pick(0, na - c);
+      std::vector<int> js;
+      for (int j = -1; j < na; ++j)
+        if (j < i - 1 || j > i + c - 1) js.push_back(j);
+      if (!js.empty())
+        t.check(s, OrOpt{a, i, c, js[static_cast<size_t>(t.pick(0, static_cast<int>(js.size()) - 1))], t.pick(0, 1) == 1}, a, a),
+            ++checked[3];
+      const int i2 = t.pick(-1, na - 2);
+      t.check(s, TwoOpt{a, i2, t.pick(i2 + 1, na - 1)}, a, a), ++checked[4];
+    }
+  }
+  for (int c : checked) EXPECT_GT(c, 100);
+}
+
+namespace {
+
+SolveResult run_hgs(const paths::Oracle& o, int goals, const std::vector<RobotSpec>* fleet, int k, uint64_t seed, HgsParams prm,
+                    double limit = kInf) {
+  const StopCondition stop(limit);
+  const Observer none;
+  SolverContext ctx{o, 1.0, 100.0, k, seed, stop, none, goals, fleet};
+  return hgs::solve(ctx, prm);
+}
+
+double longest_time(const paths::Oracle& o, const std::vector<RobotSpec>& fleet, const SolveResult& res) {
+  double m = 0;
+  for (size_t r = 0; r < fleet.size(); ++r) m = std::max(m, route_time(o, 1.0, fleet[r], res.tours[r]));
+  return m;
+}
+
+// Every ordered assignment of the goals to the robots: all permutations, all cuts.
+double brute_force_optimum(const paths::Oracle& o, int goals, const std::vector<RobotSpec>& fleet) {
+  const Instance ins = instance_of(o, goals, fleet);
+  std::vector<int> tour(static_cast<size_t>(goals));
+  std::iota(tour.begin(), tour.end(), 1);
+  double best = kInf;
+  do best = std::min(best, best_split(ins, tour));
+  while (std::next_permutation(tour.begin(), tour.end()));
+  return best;
+}
+
+}  // namespace
+
+TEST(HgsSolver, ReachesTheOptimumOfTinyFleetInstances) {
+  HgsParams prm;
+  prm.iterations = 100;
+  for (uint64_t seed : {1, 2, 3}) {
+    const int goals = 7, k = 3;
+    const paths::EuclideanOracle o = random_oracle(goals, k + 1, 40 + seed);
+    std::vector<RobotSpec> fleet = mixed_fleet(goals, k);
+    fleet[1].max_length = kInf;  // the brute force below knows no penalty
+    const double opt = brute_force_optimum(o, goals, fleet);
+    const SolveResult res = run_hgs(o, goals, &fleet, k, seed, prm);
+    ASSERT_EQ(res.tours.size(), static_cast<size_t>(k));
+    EXPECT_NEAR(longest_time(o, fleet, res), opt, 1e-6 * opt) << "seed " << seed;
+    EXPECT_EQ(res.status, SolveStatus::IterationLimit);
+  }
+}
+
+TEST(HgsSolver, SameSeedAndIterationsSamePlan) {
+  const paths::EuclideanOracle o = random_oracle(120, 0, 3);
+  HgsParams prm;
+  prm.iterations = 60;
+  const SolveResult a = run_hgs(o, 120, nullptr, 4, 9, prm), b = run_hgs(o, 120, nullptr, 4, 9, prm);
+  EXPECT_EQ(a.tours, b.tours);
+  EXPECT_EQ(a.iterations, 60);
+  const SolveResult c = run_hgs(o, 120, nullptr, 4, 10, prm);
+  EXPECT_NE(a.tours, c.tours) << "another seed explores otherwise";
+}
+
+TEST(HgsSolver, HonoursATimeLimitAt3000Goals) {
+  const paths::EuclideanOracle o = random_oracle(3000, 0, 4);
+  const StopCondition clock;
+  const SolveResult res = run_hgs(o, 3000, nullptr, 5, 1, HgsParams{}, 2.0);
+  const double took = clock.elapsed();
+  EXPECT_EQ(res.status, SolveStatus::TimeLimit);
+  std::vector<int> seen;
+  for (const auto& t : res.tours) seen.insert(seen.end(), t.begin(), t.end());
+  std::sort(seen.begin(), seen.end());
+  std::vector<int> all(3000);
+  std::iota(all.begin(), all.end(), 1);
+  EXPECT_EQ(seen, all);
+  EXPECT_LT(took, 2.0 * 1.05 + 0.05 + 1.0) << "generous slack for a loaded machine; the benchmark measures the 5 %";
+}
