@@ -46,6 +46,8 @@ std::vector<ParamSpec> param_specs(const HgsParams& d) {
        "",
        "initial tours: probability of taking the second nearest free goal per step",
        {}},
+      {"pair_acceptance", ParamType::Integer, 0, 1, d.pair_acceptance, "",
+       "0: accept by the longest route then the total; 1: by the two changed routes' larger cost then their sum", {}},
       {"focus", ParamType::Integer, 0, 1, d.focus, "", "1: relocate the longest route's goals to every position", {}},
   };
 }
@@ -62,6 +64,7 @@ HgsParams params_from(const ParamValues& v) {
   p.penalty = v.real("penalty");
   p.init_noise = v.real("init_noise");
   p.focus = v.integer("focus");
+  p.pair_acceptance = v.integer("pair_acceptance");
   return p;
 }
 

@@ -9,8 +9,8 @@ bool LocalSearch::accepts(const Routes& s, int a, int b, const Lengths& len) con
   const double eps = ins_.eps();
   if (a == b) return ins_.cost(a, len.a) < s.cost(a) - eps;
   const double na = ins_.cost(a, len.a), nb = ins_.cost(b, len.b);
-  const double old_max = s.max_cost();
-  const double new_max = std::max({s.max_cost_except(a, b), na, nb});
+  const double old_max = params_.pair_acceptance ? std::max(s.cost(a), s.cost(b)) : s.max_cost();
+  const double new_max = params_.pair_acceptance ? std::max(na, nb) : std::max({s.max_cost_except(a, b), na, nb});
   if (new_max < old_max - eps) return true;
   if (new_max > old_max + eps) return false;
   return na + nb < s.cost(a) + s.cost(b) - eps;
@@ -100,6 +100,23 @@ bool LocalSearch::focus_on_longest(Routes& s, const StopCondition& stop, bool& s
   return improved;
 }
 
+// Every 2-opt and or-opt of the longest route (not only between neighbours): O(size^2) moves on
+// the one route whose length is the objective.
+bool LocalSearch::improve_longest_route(Routes& s) {
+  const int l = s.longest(), n = s.size(l);
+  for (int i = -1; i < n - 1; ++i)
+    for (int j = i + 1; j < n; ++j)
+      if (try_move(s, l, l, TwoOpt{l, i, j})) return true;
+  for (int c = 1; c <= 3; ++c)
+    for (int i = 0; i + c <= n; ++i)
+      for (int j = -1; j < n; ++j) {
+        if (j >= i - 1 && j <= i + c - 1) continue;
+        if (try_move(s, l, l, OrOpt{l, i, c, j, false})) return true;
+        if (c > 1 && try_move(s, l, l, OrOpt{l, i, c, j, true})) return true;
+      }
+  return false;
+}
+
 bool LocalSearch::run(Routes& s, std::mt19937_64& rng, const StopCondition& stop) {
   order_.resize(static_cast<size_t>(ins_.goals()));
   std::iota(order_.begin(), order_.end(), 1);
@@ -110,6 +127,7 @@ bool LocalSearch::run(Routes& s, std::mt19937_64& rng, const StopCondition& stop
     bool improved = granular_pass(s, stop, stopped);
     if (stopped) return false;
     if (!improved && params_.focus && s.count() > 1) improved = focus_on_longest(s, stop, stopped);
+    if (!improved && !stopped && params_.focus) improved = improve_longest_route(s);
     if (stopped) return false;
     if (!improved) return true;
   }

@@ -32,6 +32,7 @@ class LocalSearch {
   bool other_route_moves(Routes& s, int u, int v);
   bool into_empty_route(Routes& s, int u);
   bool focus_on_longest(Routes& s, const StopCondition& stop, bool& stopped);
+  bool improve_longest_route(Routes& s);
   template <class Move>
   bool try_move(Routes& s, int a, int b, const Move& m);
 

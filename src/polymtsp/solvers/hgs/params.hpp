@@ -31,6 +31,11 @@ struct HgsParams {
   /// Initial tours: randomised nearest neighbour taking the second nearest free goal with this
   /// probability per step, in [0, 1].
   double init_noise = 0.3;
+  /// Move acceptance in the local search. Global (0): lexicographic over the whole solution,
+  /// the longest route cost then the total. Pair (1): over the two changed routes, their larger
+  /// cost then their sum (never raises the longest route either; balances the routes off the
+  /// critical one too).
+  int pair_acceptance = 0;
   /// 1: after each granular descent, try every relocation of the longest route's goals into
   /// every position of the other routes (focus on the longest route); 0: granular moves only.
   int focus = 1;
