@@ -48,7 +48,7 @@ std::vector<ParamSpec> param_specs(const HgsParams& d) {
        {}},
       {"pair_acceptance", ParamType::Integer, 0, 1, d.pair_acceptance, "",
        "0: accept by the longest route then the total; 1: by the two changed routes' larger cost then their sum", {}},
-      {"focus", ParamType::Integer, 0, 1, d.focus, "", "1: relocate the longest route's goals to every position", {}},
+      {"focus", ParamType::Integer, 0, 2, d.focus, "", "1: relocate the longest route's goals to every position", {}},
   };
 }
 

@@ -127,7 +127,7 @@ bool LocalSearch::run(Routes& s, std::mt19937_64& rng, const StopCondition& stop
     bool improved = granular_pass(s, stop, stopped);
     if (stopped) return false;
     if (!improved && params_.focus && s.count() > 1) improved = focus_on_longest(s, stop, stopped);
-    if (!improved && !stopped && params_.focus) improved = improve_longest_route(s);
+    if (!improved && !stopped && params_.focus >= 2) improved = improve_longest_route(s);
     if (stopped) return false;
     if (!improved) return true;
   }

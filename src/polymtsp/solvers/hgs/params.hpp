@@ -12,10 +12,10 @@ struct HgsParams {
   /// limit stops earlier (then the status is time_limit).
   int iterations = 3000;
   /// Minimum population size mu (Vidal 2012 §4), individuals, >= 2.
-  int population = 25;
+  int population = 10;
   /// Generation size lambda: offspring added before survivor selection cuts back to mu,
   /// individuals, >= 1.
-  int generation = 40;
+  int generation = 20;
   /// Elite individuals protected by the biased fitness (cost rank dominates), >= 0, < population.
   int elite = 4;
   /// Closest individuals averaged for the diversity contribution (broken-pairs distance), >= 1.
