@@ -58,8 +58,10 @@ std::vector<int> Genetic::nearest_neighbour_tour(double noise) {
   return t;
 }
 
-Individual Genetic::educate(const std::vector<int>& tour) {
-  Routes s(ins_, split_.split(tour));
+Individual Genetic::educate(const std::vector<int>& tour) { return educate_routes(split_.split(tour)); }
+
+Individual Genetic::educate_routes(std::vector<std::vector<int>> routes) {
+  Routes s(ins_, std::move(routes));
   if (!ls_.run(s, rng_, stop_)) stopped_ = true;
   return Individual::from(s);
 }
@@ -83,10 +85,15 @@ bool Genetic::initial_population() {
   return true;
 }
 
-Individual Genetic::run(SolveStatus& status, int& iterations) {
+Individual Genetic::run(SolveStatus& status, int& iterations, const std::vector<std::vector<int>>* seed) {
   status = SolveStatus::IterationLimit;
   iterations = 0;
-  if (initial_population()) {
+  if (seed) {
+    Individual ind = educate_routes(*seed);
+    consider(ind);
+    population_.add(std::move(ind));
+  }
+  if (!stopped_ && initial_population()) {
     for (; iterations < params_.iterations; ++iterations) {
       if (stop_.expired()) {
         stopped_ = true;

@@ -22,10 +22,14 @@ class Genetic {
 
   /// Runs until `iterations` offspring or the time limit; the best individual found (there is
   /// always one: the first education is returned even when the clock stops it).
-  Individual run(SolveStatus& status, int& iterations);
+  /// `seed` (routes per robot, every goal once), when given, is educated first and joins the
+  /// initial population, so the result is never worse than it.
+  Individual run(SolveStatus& status, int& iterations, const std::vector<std::vector<int>>* seed = nullptr);
 
   /// Split and local search of a giant tour (education). Sets stopped_ when the clock expired.
   Individual educate(const std::vector<int>& tour);
+  /// Local search from given routes.
+  Individual educate_routes(std::vector<std::vector<int>> routes);
 
  private:
   std::vector<int> nearest_neighbour_tour(double noise);

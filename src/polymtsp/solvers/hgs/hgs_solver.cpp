@@ -46,8 +46,23 @@ std::vector<ParamSpec> param_specs(const HgsParams& d) {
        "",
        "initial tours: probability of taking the second nearest free goal per step",
        {}},
-      {"pair_acceptance", ParamType::Integer, 0, 1, d.pair_acceptance, "",
-       "0: accept by the longest route then the total; 1: by the two changed routes' larger cost then their sum", {}},
+      {"pair_acceptance",
+       ParamType::Integer,
+       0,
+       1,
+       d.pair_acceptance,
+       "",
+       "0: accept by the longest route then the total; 1: by the two changed routes' larger cost then their sum",
+       {}},
+      {"seed_solver",
+       ParamType::Choice,
+       0,
+       0,
+       d.seed_solver,
+       "",
+       "solver whose solution seeds the population (uniform fleet visiting every city)",
+       {"none", "som-cc", "som-cc+genius"}},
+      {"seed_max_goals", ParamType::Integer, 0, kMax, d.seed_max_goals, "goals", "seed only up to this many goals", {}},
       {"focus", ParamType::Integer, 0, 2, d.focus, "", "1: relocate the longest route's goals to every position", {}},
   };
 }
@@ -64,6 +79,8 @@ HgsParams params_from(const ParamValues& v) {
   p.penalty = v.real("penalty");
   p.init_noise = v.real("init_noise");
   p.focus = v.integer("focus");
+  p.seed_max_goals = v.integer("seed_max_goals");
+  p.seed_solver = v.choice("seed_solver");
   p.pair_acceptance = v.integer("pair_acceptance");
   return p;
 }
@@ -90,7 +107,15 @@ SolveResult solve(const SolverContext& ctx, const HgsParams& params) {
     return res;
   }
   Genetic ga(*ins, params, ctx.seed, ctx.stop, ctx.observer);
-  const Individual best = ga.run(res.status, res.iterations);
+  std::vector<std::vector<int>> seed;
+  if (params.seed_solver != "none" && n <= params.seed_max_goals && is_uniform(fleet_of(ctx)) &&
+      n == ctx.oracle.city_count() - 1) {
+    const SolverInfo& seeder = find_solver(params.seed_solver);
+    const Observer quiet;  // the seed's epochs are not this run's iterations
+    const SolverContext sub{ctx.oracle, ctx.scale, ctx.diagonal, ctx.robots, ctx.seed, ctx.stop, quiet, ctx.goals, ctx.fleet};
+    seed = seeder.solve(sub, resolve_params(seeder, nlohmann::json::object())).tours;
+  }
+  const Individual best = ga.run(res.status, res.iterations, seed.empty() ? nullptr : &seed);
   res.tours = best.routes;
   return res;
 }

@@ -3,6 +3,7 @@
 // limits. The registry row (hgs_solver.cpp) builds its schema from these defaults, so a default
 // lives here only.
 #include <cstdint>
+#include <string>
 
 namespace polymtsp::solvers::hgs {
 
@@ -36,6 +37,14 @@ struct HgsParams {
   /// cost then their sum (never raises the longest route either; balances the routes off the
   /// critical one too).
   int pair_acceptance = 0;
+  /// Seed the population with this registry solver's solution (issue 15 item 1): "none",
+  /// "som-cc" or "som-cc+genius"; only for a uniform fleet visiting every city (those solvers
+  /// know no fleet) and at most `seed_max_goals` goals. The seed is educated like any
+  /// individual, so the result is never worse than the seed.
+  std::string seed_solver = "som-cc";
+  /// See seed_solver, goals. The limit keeps GENIUS's quadratic memory and its unpolled phases
+  /// (until the fleet solvers' time-limit fix lands) away from large instances.
+  int seed_max_goals = 500;
   /// 1: after each granular descent, try every relocation of the longest route's goals into
   /// every position of the other routes (focus on the longest route); 0: granular moves only.
   int focus = 1;
