@@ -88,7 +88,7 @@ add_test(NAME cli_solvers_json COMMAND bash -c "\"$0\" solvers --json | python3 
 import json, sys
 j = json.load(sys.stdin)
 names = [s[\"name\"] for s in j]
-assert names == [\"som-cc\", \"som-nm\", \"genius-fast\", \"genius-quality\", \"som-cc+genius\"], names
+assert names == [\"som-cc\", \"som-nm\", \"genius-fast\", \"genius-quality\", \"som-cc+genius\", \"hgs\"], names
 for s in j:
     assert s[\"description\"] and isinstance(s[\"params\"], list) and s[\"params\"], s[\"name\"]
     for p in s[\"params\"]:

@@ -76,7 +76,7 @@ void Genetic::consider(const Individual& ind) {
 }
 
 bool Genetic::initial_population() {
-  for (int i = 0; i < params_.population; ++i) {
+  for (int i = 0; i < params_.initial; ++i) {
     Individual ind = educate(nearest_neighbour_tour(i == 0 && !best_ ? 0.0 : params_.init_noise));
     consider(ind);
     population_.add(std::move(ind));

@@ -18,6 +18,14 @@ std::vector<ParamSpec> param_specs(const HgsParams& d) {
        "offspring generated (crossover, Split, local search); the deterministic budget",
        {}},
       {"population", ParamType::Integer, 2, 10000, d.population, "individuals", "minimum population size mu", {}},
+      {"initial",
+       ParamType::Integer,
+       1,
+       10000,
+       d.initial,
+       "individuals",
+       "individuals built from constructed tours at the start and at each restart",
+       {}},
       {"generation",
        ParamType::Integer,
        1,
@@ -72,6 +80,7 @@ HgsParams params_from(const ParamValues& v) {
   p.iterations = v.integer("iterations");
   p.population = v.integer("population");
   p.generation = v.integer("generation");
+  p.initial = v.integer("initial");
   p.elite = v.integer("elite");
   p.close = v.integer("close");
   p.granularity = v.integer("granularity");

@@ -14,6 +14,10 @@ struct HgsParams {
   int iterations = 3000;
   /// Minimum population size mu (Vidal 2012 §4), individuals, >= 2.
   int population = 10;
+  /// Individuals educated from constructed tours at the start and at each restart, >= 1; the
+  /// population then grows by offspring. Fewer than mu gets offspring going sooner, which is
+  /// what a short time budget needs.
+  int initial = 10;
   /// Generation size lambda: offspring added before survivor selection cuts back to mu,
   /// individuals, >= 1.
   int generation = 20;
