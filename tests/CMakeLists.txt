@@ -99,7 +99,7 @@ for s in j:
             assert p[\"min\"] <= p[\"default\"] <= p[\"max\"], p
 print(len(j), \"solvers ok\")
 '" $<TARGET_FILE:polymtsp>)
-set_tests_properties(cli_solvers_json PROPERTIES PASS_REGULAR_EXPRESSION "^5 solvers ok")
+set_tests_properties(cli_solvers_json PROPERTIES PASS_REGULAR_EXPRESSION "^6 solvers ok")
 # solve --labels without a picture is refused (run_bad_inputs.sh always adds --png to solve).
 add_test(NAME cli_solve_labels_needs_picture COMMAND bash -c
          "out=$(\"$0\" solve \"$1\" --robots 2 --labels 2>&1); rc=$?; echo \"$out\"; [ $rc = 2 ] && [ \"$out\" = \"polymtsp: error: --labels numbers the goals in the plan's picture: it needs --svg or --png\" ]"
