@@ -126,8 +126,8 @@ LoadedMap load_map(const std::string& path, const CommonOptions& co);
 /// options, about as long as reading the map), nothing for other formats.
 std::optional<grid::GridMap> picture_grid(const std::string& path, const io::MapFile& f, const CommonOptions& co);
 
-/// The world unit a picture's scale bar names: "m" for ROS maps, else "units".
-inline std::string world_unit(const io::MapFile& f) { return f.format == io::FileFormat::RosGrid ? "m" : "units"; }
+/// The world unit a picture's scale bar names: the map's ("m" for ROS maps, UNITS=), else "units".
+inline std::string world_unit(const io::MapFile& f) { return f.world_unit.empty() ? "units" : f.world_unit; }
 
 /// Preprocessing progress on stderr (see cli_common.cpp); empty when silent.
 paths::ProgressFn preprocess_progress(bool verbose);

@@ -148,13 +148,13 @@ int cmd_sense(const std::string& path, const SenseOptions& so, const CommonOptio
       res.refinement_added += r.refinement_added;
     }
     sensing::make_representable(w, res.locations, m.file.origin);  // as the file will hold them
-    const std::string text =
-        io::map_points_text(m.file.border, m.file.holes, res.locations, scale,
-                            {{"NAME", std::filesystem::path(path).stem().string() + fmt::format("_d{}", so.range)},
-                             {"SENSING_RANGE", fmt::format("{:.17g}", so.range)},
-                             {"ROBOT_RADIUS", fmt::format("{:.17g}", radius)},
-                             {"SEED", fmt::format("{}", so.seed)}},
-                            m.file.origin);
+    std::vector<std::pair<std::string, std::string>> info = {
+        {"NAME", std::filesystem::path(path).stem().string() + fmt::format("_d{}", so.range)},
+        {"SENSING_RANGE", fmt::format("{:.17g}", so.range)},
+        {"ROBOT_RADIUS", fmt::format("{:.17g}", radius)},
+        {"SEED", fmt::format("{}", so.seed)}};
+    if (!m.file.world_unit.empty()) info.emplace_back("UNITS", m.file.world_unit);  // "m" of a ROS map carries over
+    const std::string text = io::map_points_text(m.file.border, m.file.holes, res.locations, scale, info, m.file.origin);
     outs.set(out_id, text);
     if (w.size() > 1) {
       std::vector<std::string> covered, left;

@@ -20,6 +20,7 @@
 #include "polymtsp/plan.hpp"
 #include "polymtsp/problem/problem.hpp"
 #include "polymtsp/problem/solution.hpp"
+#include "polymtsp/text/sha256.hpp"
 #include "support/data_path.hpp"
 
 using namespace polymtsp;
@@ -332,6 +333,13 @@ TEST(GridPolygon, SyntheticMapThroughFiles) {
   EXPECT_TRUE(a.cities.empty());
   ASSERT_TRUE(a.grid);
   EXPECT_EQ(a.grid->specks_removed, 50);
+  // Metres, and the map's hash covers its image: another image under the same YAML is another map.
+  EXPECT_EQ(a.world_unit, "m");
+  EXPECT_EQ(a.sha256, text::sha256_hex(yaml_for("synthetic.pgm") + pgm_of(g)));
+  grid::OccupancyGrid g2 = g;
+  set(g2, 1, 1, g2.at(1, 1) == 0 ? 100 : 0);
+  write_temp("synthetic.pgm", pgm_of(g2));
+  EXPECT_NE(io::read_map_file(write_temp("a.yaml", yaml_for("synthetic.pgm"))).sha256, a.sha256);
 }
 
 TEST(GridPolygon, OptionsSeedUnknownSpecks) {

@@ -25,4 +25,8 @@ done
 "$BIN" sense "$ROS/tb3_sandbox.yaml" --range 1 --out "$tmp/tb3_1.txt" >/dev/null
 "$BIN" solve "$tmp/tb3_1.txt" --robots 3 --out "$tmp/plan.json" --png "$tmp/plan.png" --quiet
 [[ -s "$tmp/plan.json" && -s "$tmp/plan.png" ]] || fail "solve wrote no plan"
+# Metres survive sensing: the sensed problem says UNITS=m and its plan world_unit "m".
+grep -qx 'UNITS=m' "$tmp/tb3_1.txt" || fail "sense lost the ROS map's unit"
+python3 -c 'import json,sys; sys.exit(json.load(open(sys.argv[1]))["world_unit"] != "m")' "$tmp/plan.json" ||
+  fail "plan of a sensed ROS map does not say world_unit m"
 echo "grid CLI checks passed"

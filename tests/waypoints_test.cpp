@@ -60,6 +60,17 @@ TEST(Sha256, MatchesTheFips180TestVectors) {
   EXPECT_FALSE(text::is_sha256_hex(std::string(63, '0')));
 }
 
+TEST(PlanJson, WorldUnitComesFromTheMap) {
+  const std::string text =
+      "[INFO]\nUNITS=m\n[MAP_POINTS]\n1 0 0\n2 4 0\n3 4 4\n4 0 4\n[MAP_BORDER]\n1\n2\n3\n4\n[CITY_POINTS]\n1 1 1\n2 3 3\n";
+  const problem::Problem pr = io::problem_from_file(io::parse_map_text(text, "units.txt"), {});
+  EXPECT_EQ(pr.input().world_unit, "m");
+  problem::PlanMeta meta;
+  meta.solver = "som-cc";
+  meta.robots = 1;
+  EXPECT_EQ(problem::plan_to_json(pr, problem::build_solution(pr, {{1, 2}}), meta)["world_unit"], "m");
+}
+
 TEST(PlanJson, Version2RecordsTheMapGoalsAndWhichPathPointsAreGoals) {
   const std::string map = polymtsp::testing::fixture("fixtures/square_simple.txt");
   problem::ProblemOptions opt;
@@ -69,14 +80,13 @@ TEST(PlanJson, Version2RecordsTheMapGoalsAndWhichPathPointsAreGoals) {
   problem::PlanMeta meta;
   meta.solver = "som-cc";
   meta.robots = 2;
-  meta.world_unit = "m";
   const nlohmann::json j = problem::plan_to_json(pr, s, meta);
   EXPECT_EQ(j["format"], "polymtsp-plan");
   EXPECT_EQ(j["format_version"], problem::kPlanFormatVersion);
   EXPECT_EQ(j["map_file"], "square_simple.txt");
   EXPECT_EQ(j["map_sha256"], text::sha256_hex(slurp(map)));
   EXPECT_EQ(j["robot_radius"], 0.25);
-  EXPECT_EQ(j["world_unit"], "m");
+  EXPECT_EQ(j["world_unit"], "unit");  // the map names no unit
   const problem::PlanFile back = problem::plan_from_json(j.dump(), "plan.json");
   EXPECT_EQ(back.format_version, 2);
   EXPECT_EQ(back.scale, 0.5);

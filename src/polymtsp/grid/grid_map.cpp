@@ -100,7 +100,9 @@ GridMap import_grid_map(const std::string& yaml_text, const std::string& source,
   MapYaml y = parse_map_yaml(yaml_text, source);
   GridMap m;
   try {  // the image's messages name it; the YAML's name leads, as it is the file the user gave
-    m = polygon_from_grid(classify_image(read_image(y.image_path), y), opt);
+    std::string bytes = read_image_bytes(y.image_path);
+    m = polygon_from_grid(classify_image(decode_image(bytes, y.image_path), y), opt);
+    m.image_bytes = std::move(bytes);
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}", source, e.what()));
   }

@@ -55,6 +55,9 @@ struct GridMap {
   std::vector<geometry::Ring> holes;  ///< metres, map frame, clockwise
   GridReport report;
   std::vector<std::string> warnings;
+  /// The image file's bytes as read (import_grid_map), so a map's SHA-256 can cover the image
+  /// too; empty for polygon_from_grid.
+  std::string image_bytes;
 };
 
 /// Map frame (metres) of a lattice point (quarter pixels): origin + R(yaw) (resolution x pixel).

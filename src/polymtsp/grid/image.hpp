@@ -27,6 +27,10 @@ inline constexpr long long kMaxImagePixels = 1LL << 28;
 /// beyond the limits above.
 Image read_image(const std::string& path);
 
+/// The bytes of an image file (read_image's first step), with its messages for a missing,
+/// unreadable or directory path.
+std::string read_image_bytes(const std::string& path);
+
 /// Same, from bytes in memory; `source` names them in messages.
 Image decode_image(const std::string& bytes, const std::string& source);
 

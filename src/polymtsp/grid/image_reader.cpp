@@ -13,7 +13,7 @@ namespace polymtsp::grid {
 
 namespace {
 
-std::string read_bytes(const std::string& path) {
+std::string read_bytes_of(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const auto st = fs::status(path, ec);
@@ -48,6 +48,8 @@ Image decode_image(const std::string& bytes, const std::string& source) {
   throw InputError(fmt::format("{}: unsupported image type ({}; map images must be PGM P5/P2 or PNG)", source, kind_of(bytes)));
 }
 
-Image read_image(const std::string& path) { return decode_image(read_bytes(path), path); }
+std::string read_image_bytes(const std::string& path) { return read_bytes_of(path); }
+
+Image read_image(const std::string& path) { return decode_image(read_image_bytes(path), path); }
 
 }  // namespace polymtsp::grid

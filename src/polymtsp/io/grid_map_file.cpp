@@ -2,8 +2,14 @@
 #include <filesystem>
 
 #include "polymtsp/io/map_file.hpp"
+#include "polymtsp/text/sha256.hpp"
 
 namespace polymtsp::io {
+
+namespace {
+// map_server maps are in metres (REP 103).
+constexpr std::string_view kRosWorldUnit = "m";
+}  // namespace
 
 MapFile grid_map_file(const grid::GridMap& g, const std::string& source) {
   MapFile m;
@@ -11,6 +17,7 @@ MapFile grid_map_file(const grid::GridMap& g, const std::string& source) {
   m.source = source;
   m.name = std::filesystem::path(source).stem().string();
   m.scale = 1.0;  // metres: plan coordinates go straight to the robot
+  m.world_unit = std::string(kRosWorldUnit);
   m.has_map = true;
   m.border = g.border;
   m.holes = g.holes;
@@ -21,7 +28,13 @@ MapFile grid_map_file(const grid::GridMap& g, const std::string& source) {
 }
 
 MapFile read_grid_map(const std::string& yaml_text, const std::string& source, const grid::GridOptions& opt) {
-  return grid_map_file(grid::import_grid_map(yaml_text, source, opt), source);
+  const grid::GridMap g = grid::import_grid_map(yaml_text, source, opt);
+  MapFile m = grid_map_file(g, source);
+  std::string bytes;  // the YAML followed by its image (appended: GCC 12 misreports `a + b` here)
+  bytes.reserve(yaml_text.size() + g.image_bytes.size());
+  bytes.append(yaml_text).append(g.image_bytes);
+  m.sha256 = text::sha256_hex(bytes);
+  return m;
 }
 
 }  // namespace polymtsp::io

@@ -13,6 +13,7 @@ problem::ProblemInput problem_input(MapFile file) {
   in.holes = std::move(file.holes);
   in.cities = std::move(file.cities);
   in.scale = file.scale;
+  in.world_unit = std::move(file.world_unit);
   in.robot_radius = file.robot_radius;
   in.metric = file.metric;
   return in;

@@ -306,6 +306,10 @@ MapFile parse_map_points(const std::vector<Section>& secs, const Parser& P) {
           if (!(m.scale > 0)) P.fail(l.number, fmt::format("scale must be positive, got {}", m.scale));
         }
         if (key == "NAME") m.name = val;
+        if (key == "UNITS") {
+          if (val.empty()) P.fail(l.number, "UNITS must name the world unit (e.g. UNITS=m), got nothing");
+          m.world_unit = val;
+        }
         if (key == "ROBOT_RADIUS") {
           m.robot_radius = P.number(val, l.number);
           if (m.robot_radius < 0) P.fail(l.number, fmt::format("ROBOT_RADIUS must be >= 0, got {}", m.robot_radius));
@@ -698,9 +702,9 @@ MapFile read_map_file(const std::string& path, const grid::GridOptions& grid) {
   const std::string ext = std::filesystem::path(path).extension().string();
   const std::string text = read_text_file(path);
   MapFile m = ext == ".yaml" || ext == ".yml" ? read_grid_map(text, path, grid) : parse_map_text(text, path, nullptr, grid);
-  // From the bytes read once: a pipe cannot be read again to hash it. For a ROS map this is the
-  // YAML's hash (the image it names is not included).
-  m.sha256 = text::sha256_hex(text);
+  // From the bytes read once: a pipe cannot be read again to hash it. A ROS map's hash (YAML and
+  // image) is set by read_grid_map.
+  if (m.sha256.empty()) m.sha256 = text::sha256_hex(text);
   return m;
 }
 

@@ -33,7 +33,7 @@ std::vector<int> goal_positions(const std::vector<Point>& path, const std::vecto
 }
 
 // The version-2 fields that describe where the plan is valid (docs/PLAN_FORMAT.md).
-void add_provenance(nlohmann::json& j, const Problem& pr, const PlanMeta& meta) {
+void add_provenance(nlohmann::json& j, const Problem& pr) {
   j["format"] = kPlanFormat;
   j["format_version"] = kPlanFormatVersion;
   j["polymtsp_version"] = kVersion;
@@ -44,14 +44,14 @@ void add_provenance(nlohmann::json& j, const Problem& pr, const PlanMeta& meta) 
                       : nlohmann::json(nullptr);
   j["map_sha256"] = from_file ? nlohmann::json(pr.input().sha256) : nlohmann::json(nullptr);
   j["robot_radius"] = pr.robot_radius();
-  j["world_unit"] = meta.world_unit;
+  j["world_unit"] = pr.input().world_unit.empty() ? std::string(kDefaultWorldUnit) : pr.input().world_unit;
 }
 
 }  // namespace
 
 nlohmann::json plan_to_json(const Problem& pr, const Solution& s, const PlanMeta& meta) {
   nlohmann::json j;
-  add_provenance(j, pr, meta);
+  add_provenance(j, pr);
   j["problem"] = text::escape_invalid_utf8(pr.name());  // file names and NAME= need not be UTF-8
   j["solver"] = meta.solver;
   j["seed"] = meta.seed;

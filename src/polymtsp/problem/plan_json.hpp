@@ -24,7 +24,6 @@ inline constexpr const char* kDefaultWorldUnit = "unit";
 
 struct PlanMeta {
   std::string solver;
-  std::string world_unit = kDefaultWorldUnit;  ///< name of the world unit: "m" for ROS maps, else "unit"
   uint64_t seed = 0;
   int robots = 0;
   double time_s = -1;      ///< < 0: written as null (reproducible plans)

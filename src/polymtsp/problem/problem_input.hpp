@@ -28,6 +28,7 @@ struct ProblemInput {
   std::vector<geometry::Ring> holes;  ///< obstacles, in input order
   std::vector<Point> cities;          ///< goal points in input order (map units)
   double scale = 1.0;                 ///< world units per map unit (> 0)
+  std::string world_unit;             ///< name of the world unit ("m"); empty: unnamed (plan.json "unit")
   double robot_radius = 0;            ///< default robot radius (world units, >= 0) when ProblemOptions has none
   /// City-city distance without a map: TSPLIB EDGE_WEIGHT_TYPE, else real Euclidean.
   geometry::Metric metric = geometry::Metric::Euclidean;
