@@ -129,6 +129,7 @@ polymtsp_module(polymtsp_io
   DEPS polymtsp_problem polymtsp_grid)
 polymtsp_module(polymtsp_viz
   SOURCES src/polymtsp/viz/render.cpp src/polymtsp/viz/chart.cpp src/polymtsp/viz/grid_image.cpp src/polymtsp/viz/plan_scene.cpp
+          src/polymtsp/viz/html_viewer.cpp
   DEPS polymtsp_io PkgConfig::CAIRO)
 
 polymtsp_module(polymtsp_paths
@@ -185,10 +186,11 @@ target_link_libraries(polymtsp_all INTERFACE ${polymtsp_umbrella_modules})
 
 if(POLYMTSP_BUILD_APPS OR POLYMTSP_BUILD_TESTS)
   add_executable(polymtsp apps/polymtsp.cpp apps/cli_common.cpp apps/cmd_map.cpp apps/cmd_solve.cpp apps/cmd_sense.cpp apps/cmd_bench.cpp
-                 apps/cmd_export.cpp apps/cmd_grid.cpp)
+                 apps/cmd_export.cpp apps/cmd_grid.cpp apps/cmd_view.cpp)
   target_link_libraries(polymtsp PRIVATE polymtsp_bench polymtsp_export CLI11::CLI11 nlohmann_json::nlohmann_json polymtsp_warnings)
 endif()
 
+include(${PROJECT_SOURCE_DIR}/cmake/polymtspPython.cmake)  # POLYMTSP_PYTHON: the Python module
 if(POLYMTSP_INSTALL)
   include(${PROJECT_SOURCE_DIR}/cmake/polymtspInstall.cmake)
 endif()

@@ -17,6 +17,7 @@
 #include "cmd_map.hpp"
 #include "cmd_sense.hpp"
 #include "cmd_solve.hpp"
+#include "cmd_view.hpp"
 #include "polymtsp/geometry/error.hpp"
 #include "polymtsp/version.hpp"
 
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
   cli::add_export_commands(app, cmds);
   cli::add_grid_commands(app, cmds);
   cli::add_bench_commands(app, cmds);
+  cli::add_view_commands(app, cmds);
 
   int status = 0;
   try {

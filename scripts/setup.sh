@@ -3,7 +3,8 @@
 set -euo pipefail
 PKGS=(build-essential cmake ninja-build pkg-config libgeos-dev nlohmann-json3-dev libcli11-dev
       libfmt-dev libcairo2-dev libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev libpng-dev libssl-dev
-      python3 python3-yaml python3-jsonschema)
+      python3 python3-yaml python3-jsonschema
+      python3-dev pybind11-dev python3-pybind11 python3-pytest python3-numpy chromium)
 # --ci adds the tools of the sanitizer and fuzzing jobs (clang with libFuzzer and sanitizer runtimes).
 if [ "${1:-}" = "--ci" ]; then PKGS+=(clang libclang-rt-14-dev); fi
 missing=()

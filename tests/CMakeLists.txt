@@ -104,3 +104,14 @@ set_tests_properties(cli_solvers_json PROPERTIES PASS_REGULAR_EXPRESSION "^5 sol
 add_test(NAME cli_solve_labels_needs_picture COMMAND bash -c
          "out=$(\"$0\" solve \"$1\" --robots 2 --labels 2>&1); rc=$?; echo \"$out\"; [ $rc = 2 ] && [ \"$out\" = \"polymtsp: error: --labels numbers the goals in the plan's picture: it needs --svg or --png\" ]"
          $<TARGET_FILE:polymtsp> ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/three_cities.txt)
+
+# The Python module (issue 17): pytest over python/tests, importing the package from the build tree.
+if(POLYMTSP_PYTHON)
+  add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python_module PROPERTIES TIMEOUT 120 ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;POLYMTSP_CLI=$<TARGET_FILE:polymtsp>;POLYMTSP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
+
+# The HTML plan viewer in headless Chromium (issue 17); exit 77 (skipped, with its reason) without chromium.
+add_test(NAME viewer_browser COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.py $<TARGET_FILE:polymtsp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(viewer_browser PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)

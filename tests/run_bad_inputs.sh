@@ -19,6 +19,7 @@ while IFS='|' read -r file cmd expected; do
   case "$cmd" in
     solve*) extra=(--out "$tmp/outputs/plan.json" --png "$tmp/outputs/plan.png") ;;
     render*) extra=(--png "$tmp/outputs/plan.png") ;;
+    view*) extra=(--out "$tmp/outputs/plan.html") ;;
   esac
   mkdir -p "$tmp/outputs"
   # shellcheck disable=SC2086

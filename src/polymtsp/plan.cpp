@@ -34,7 +34,7 @@ std::vector<problem::PlanTour> input_tours(const Problem& pr, const problem::Sol
 }  // namespace
 
 Plan plan(const Problem& pr, const PlanRequest& rq) {
-  const solvers::StopCondition stop(rq.time_limit.value_or(std::numeric_limits<double>::infinity()));
+  const solvers::StopCondition stop(rq.time_limit.value_or(std::numeric_limits<double>::infinity()), rq.cancel);
   const solvers::SolverInfo& solver = solvers::find_solver(rq.solver);
   const solvers::ParamValues values = solvers::resolve_params(solver, rq.params);
   check_request(pr, rq);

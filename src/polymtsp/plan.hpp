@@ -13,6 +13,7 @@
 // that clock, and Plan::time_s is the time from entry until the solution's tours, lengths and
 // paths are built: solving plus path reconstruction, not validation nor the lower bound
 // (check_s). plan.json's `time_s` and the bench's runs.jsonl `time_s` are this number.
+#include <atomic>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -37,6 +38,9 @@ struct PlanRequest {
   std::optional<double> time_limit;                  ///< seconds on the run's clock (> 0, finite); none: the solver's own rule
   nlohmann::json params = nlohmann::json::object();  ///< solver parameters by key (solvers::ParamSpec), others default
   solvers::Observer observer;                        ///< called after each solver iteration (may be empty)
+  /// Optional, owned by the caller: setting it (from any thread) stops the solver at its next
+  /// check, as an expired time limit does (status time_limit); the plan is still complete.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct Plan {

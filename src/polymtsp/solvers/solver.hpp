@@ -1,5 +1,6 @@
 #pragma once
 // The one entry shape every solver shares: solve(problem, k, params, stop, seed) -> tours.
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -19,17 +20,20 @@ enum class SolveStatus {
 
 const char* status_name(SolveStatus s);
 
-/// Wall-clock budget. Solvers poll expired() between iterations.
+/// Wall-clock budget. Solvers poll expired() between iterations. `cancel` (optional, owned by
+/// the caller) ends the run early from another thread, as if the budget were spent: a host that
+/// cannot wait (Python's Ctrl-C) sets it, and the solver returns its best result so far.
 class StopCondition {
  public:
-  explicit StopCondition(double seconds = std::numeric_limits<double>::infinity())
-      : start_(std::chrono::steady_clock::now()), limit_(seconds) {}
+  explicit StopCondition(double seconds = std::numeric_limits<double>::infinity(), const std::atomic<bool>* cancel = nullptr)
+      : start_(std::chrono::steady_clock::now()), limit_(seconds), cancel_(cancel) {}
   double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
-  bool expired() const { return elapsed() >= limit_; }
+  bool expired() const { return (cancel_ && cancel_->load(std::memory_order_relaxed)) || elapsed() >= limit_; }
 
  private:
   std::chrono::steady_clock::time_point start_;
   double limit_;
+  const std::atomic<bool>* cancel_;
 };
 
 struct SolveResult {

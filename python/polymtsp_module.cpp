@@ -1,0 +1,376 @@
+// The polymtsp Python module (_core, re-exported by the polymtsp package): thin pybind11 wiring
+// over the C++ facade (polymtsp/polymtsp.hpp). No planning logic lives here: each function
+// converts its arguments, calls the library and converts the result. Lengths are world units,
+// coordinates map units, as in plan.json (docs/PLAN_FORMAT.md).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <variant>
+#include <vector>
+
+#include "polymtsp/polymtsp.hpp"
+#include "polymtsp/problem/problem_input.hpp"
+
+namespace py = pybind11;
+using polymtsp::geometry::Point;
+using ProblemPtr = std::shared_ptr<polymtsp::Problem>;
+
+namespace {
+
+// ---- conversions ---------------------------------------------------------------------------
+
+// Points from anything numpy reads as an (N, 2) array of numbers: a list of pairs, a tuple, an
+// ndarray. `field` names the argument in the ValueError.
+std::vector<Point> to_points(const py::handle& obj, const std::string& field) {
+  py::array_t<double, py::array::c_style | py::array::forcecast> a;
+  try {
+    a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
+  } catch (const py::error_already_set&) {
+    a = {};
+  }
+  if (!a) throw polymtsp::InputError(field, "must be a sequence of (x, y) pairs of numbers");
+  if (a.size() == 0) return {};
+  if (a.ndim() != 2 || a.shape(1) != 2)
+    throw polymtsp::InputError(
+        field, "must be an (N, 2) array of (x, y) pairs, got shape " +
+                   std::string(py::str(py::tuple(py::cast(std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()))))));
+  std::vector<Point> out(static_cast<size_t>(a.shape(0)));
+  auto r = a.unchecked<2>();
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) out[static_cast<size_t>(i)] = {r(i, 0), r(i, 1)};
+  return out;
+}
+
+py::array_t<double> to_array(const std::vector<Point>& pts, Point shift = {}) {
+  py::array_t<double> a({static_cast<py::ssize_t>(pts.size()), py::ssize_t{2}});
+  auto w = a.mutable_unchecked<2>();
+  for (size_t i = 0; i < pts.size(); ++i) {
+    w(static_cast<py::ssize_t>(i), 0) = pts[i].x + shift.x;
+    w(static_cast<py::ssize_t>(i), 1) = pts[i].y + shift.y;
+  }
+  return a;
+}
+
+// Python objects <-> JSON through the json module: one set of rules (bool stays bool, int int).
+nlohmann::json to_json(const py::handle& obj) {
+  const std::string text = py::module_::import("json").attr("dumps")(obj).cast<std::string>();
+  return nlohmann::json::parse(text);
+}
+py::object from_json(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+
+// ProblemOptions from the keyword arguments every Problem constructor shares. `depot`: None
+// (the input's default), "center", "X,Y" or "city:I" (problem::parse_depot), an (x, y) pair
+// (map units) or an int (an input city, 0-based).
+polymtsp::ProblemOptions problem_options(std::optional<double> robot_radius, std::optional<double> scale, const py::object& depot,
+                                         int threads) {
+  polymtsp::ProblemOptions opt;
+  if (robot_radius && !(std::isfinite(*robot_radius) && *robot_radius >= 0))
+    throw polymtsp::InputError("robot_radius", "must be a finite number >= 0, got " + std::to_string(*robot_radius));
+  if (scale && !(std::isfinite(*scale) && *scale > 0))
+    throw polymtsp::InputError("scale", "must be a positive number, got " + std::to_string(*scale));
+  if (threads < 0) throw polymtsp::InputError("threads", "must be >= 0 (0: all cores), got " + std::to_string(threads));
+  opt.robot_radius = robot_radius;
+  opt.scale = scale;
+  opt.threads = threads;
+  if (depot.is_none()) return opt;
+  if (py::isinstance<py::str>(depot)) {
+    polymtsp::problem::parse_depot(depot.cast<std::string>(), opt);
+  } else if (py::isinstance<py::int_>(depot) && !py::isinstance<py::bool_>(depot)) {
+    opt.depot = polymtsp::problem::DepotRule::InputCity;
+    opt.depot_city = depot.cast<int>();
+  } else {
+    const std::vector<Point> p = to_points(py::make_tuple(depot), "depot");
+    opt.depot = polymtsp::problem::DepotRule::Point;
+    opt.depot_point = p.at(0);
+  }
+  return opt;
+}
+
+// Builds a Problem without the GIL: preprocessing (visibility graph, distance fields) can take
+// seconds on a large map and does not touch Python objects.
+template <class Build>
+ProblemPtr build_problem(Build&& build) {
+  py::gil_scoped_release release;
+  return std::make_shared<polymtsp::Problem>(build());
+}
+
+// ---- planning ------------------------------------------------------------------------------
+
+/// A plan and the Problem it was made for (to_json needs both).
+struct PyPlan {
+  polymtsp::Plan plan;
+  ProblemPtr problem;
+};
+
+// How often a long solve looks for Ctrl-C: the solver runs on a worker thread while the calling
+// (main) thread, without the GIL, wakes this often to run Python's signal handlers
+// (PyErr_CheckSignals works on the main thread only). On an exception from a handler
+// (KeyboardInterrupt) the solver is cancelled (PlanRequest::cancel), joined and the exception
+// raised.
+constexpr auto kSignalPoll = std::chrono::milliseconds(50);
+
+polymtsp::Plan plan_interruptibly(const polymtsp::Problem& pr, polymtsp::PlanRequest rq) {
+  std::atomic<bool> cancel{false};
+  rq.cancel = &cancel;
+  std::mutex m;
+  std::condition_variable cv;
+  bool done = false;
+  std::exception_ptr error;
+  polymtsp::Plan result;
+  bool interrupted = false;
+  std::thread worker;
+  {
+    py::gil_scoped_release release;
+    worker = std::thread([&] {
+      try {
+        result = polymtsp::plan(pr, rq);
+      } catch (...) {
+        error = std::current_exception();
+      }
+      const std::lock_guard lock(m);
+      done = true;
+      cv.notify_all();
+    });
+    std::unique_lock lock(m);
+    while (!cv.wait_for(lock, kSignalPoll, [&] { return done; }) && !interrupted) {
+      lock.unlock();
+      {
+        py::gil_scoped_acquire gil;
+        if (PyErr_CheckSignals() != 0) interrupted = true;  // the handler's exception stays set
+      }
+      if (interrupted) cancel = true;
+      lock.lock();
+    }
+    cv.wait(lock, [&] { return done; });
+    lock.unlock();
+    worker.join();
+  }
+  if (interrupted) throw py::error_already_set();
+  if (error) std::rethrow_exception(error);
+  return result;
+}
+
+PyPlan py_plan(const ProblemPtr& pr, int robots, const std::string& solver, uint64_t seed, std::optional<double> time_limit,
+               const py::object& params) {
+  polymtsp::PlanRequest rq;
+  rq.robots = robots;
+  rq.solver = solver;
+  rq.seed = seed;
+  rq.time_limit = time_limit;
+  if (!params.is_none()) {
+    if (!py::isinstance<py::dict>(params)) throw polymtsp::InputError("params", "must be a dict of solver parameters");
+    rq.params = to_json(params);
+  }
+  return {plan_interruptibly(*pr, rq), pr};
+}
+
+// ---- sensing -------------------------------------------------------------------------------
+
+// Sensing locations of a map file, as `polymtsp sense MAP --range D --out F` places them: every
+// free-space component after inflation by the robot radius, coordinates as the file holds them.
+py::array_t<double> py_sense(const std::string& path, double range, std::optional<double> robot_radius, uint64_t seed) {
+  if (!(std::isfinite(range) && range > 0))
+    throw polymtsp::InputError("range", "must be a positive number (world units), got " + std::to_string(range));
+  std::vector<Point> locations;
+  Point origin{};
+  {
+    py::gil_scoped_release release;
+    polymtsp::io::MapFile file = polymtsp::io::read_map_file(path);
+    if (!file.has_map)
+      throw polymtsp::InputError(path + ": sensing needs a map (a " + polymtsp::io::format_name(file.format) +
+                                 " instance has no obstacles)");
+    origin = file.origin;
+    const double scale = file.scale;
+    auto comps =
+        polymtsp::problem::free_space(polymtsp::io::problem_input(file), robot_radius.value_or(file.robot_radius)).components;
+    std::vector<std::unique_ptr<polymtsp::mesh::Environment>> envs;
+    polymtsp::sensing::Components w;
+    for (auto& d : comps) {
+      envs.push_back(std::make_unique<polymtsp::mesh::Environment>(std::move(d)));
+      w.push_back(envs.back().get());
+    }
+    polymtsp::sensing::PlacementParams prm;
+    prm.range = range / scale;  // map units
+    prm.seed = seed;
+    for (const auto& r : polymtsp::sensing::place_sensors(w, prm))
+      locations.insert(locations.end(), r.locations.begin(), r.locations.end());
+    polymtsp::sensing::make_representable(w, locations, origin);
+  }
+  return to_array(locations, origin);
+}
+
+// The exact geodesic city-city matrix (world units) in input order, as `polymtsp distances`.
+py::array_t<double> py_distances(const polymtsp::Problem& pr) {
+  const auto n = static_cast<py::ssize_t>(pr.input_cities().size());
+  py::array_t<double> a({n, n});
+  auto w = a.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < n; ++i)
+    for (py::ssize_t j = 0; j < n; ++j)
+      w(i, j) =
+          pr.oracle().city_distance(pr.oracle_index(static_cast<int>(i)), pr.oracle_index(static_cast<int>(j))) * pr.scale();
+  return a;
+}
+
+// ---- bindings, one function per class --------------------------------------------------------
+
+void bind_problem(py::module_& m) {
+  py::class_<polymtsp::Problem, std::shared_ptr<polymtsp::Problem>>(
+      m, "Problem",
+      "A planning problem: the free space (or none, for a Euclidean instance), the cities in input order and the\n"
+      "depot. Immutable; build it with from_file, from_polygon or from_points.")
+      .def_static(
+          "from_file",
+          [](const std::string& path, std::optional<double> robot_radius, std::optional<double> scale, const py::object& depot,
+             std::optional<std::string> cities, int threads) {
+            const auto opt = problem_options(robot_radius, scale, depot, threads);
+            return build_problem([&] { return polymtsp::io::load_problem(path, opt, cities); });
+          },
+          py::arg("path"), py::kw_only(), py::arg("robot_radius") = py::none(), py::arg("scale") = py::none(),
+          py::arg("depot") = py::none(), py::arg("cities") = py::none(), py::arg("threads") = 0,
+          "Reads a map or instance file (any format `polymtsp solve` reads) and builds its Problem.\n\n"
+          "robot_radius: world units (>= 0), default the file's ROBOT_RADIUS or 0; scale: world units per map unit\n"
+          "(> 0), default the file's; depot: None, 'center', 'X,Y', 'city:I', an (x, y) pair or an input city index;\n"
+          "cities: a separate city file; threads: preprocessing threads (0 = all cores).\n"
+          "Raises ValueError with the library's message for bad input.")
+      .def_static(
+          "from_polygon",
+          [](const py::object& border, const py::object& holes, const py::object& cities, std::optional<double> robot_radius,
+             std::optional<double> scale, const py::object& depot, int threads) {
+            const std::vector<Point> b = to_points(border, "border");
+            std::vector<std::vector<Point>> h;
+            size_t i = 0;
+            for (const py::handle hole : holes) h.push_back(to_points(hole, "holes[" + std::to_string(i++) + "]"));
+            const std::vector<Point> c = to_points(cities, "cities");
+            const auto opt = problem_options(robot_radius, scale, depot, threads);
+            return build_problem([&] { return polymtsp::Problem::from_polygon(b, h, c, opt); });
+          },
+          py::arg("border"), py::arg("holes") = py::list(), py::arg("cities") = py::list(), py::kw_only(),
+          py::arg("robot_radius") = py::none(), py::arg("scale") = py::none(), py::arg("depot") = py::none(),
+          py::arg("threads") = 0,
+          "A map in memory: border the outer ring, holes the obstacles, cities the goals, each a list of (x, y)\n"
+          "pairs or an (N, 2) numpy array in map units (rings closed implicitly, any orientation). Options as\n"
+          "from_file; the default depot is the center depot (paper section 6).")
+      .def_static(
+          "from_points",
+          [](const py::object& cities, std::optional<double> scale, const py::object& depot) {
+            const std::vector<Point> c = to_points(cities, "cities");
+            const auto opt = problem_options(std::nullopt, scale, depot, 0);
+            return build_problem([&] { return polymtsp::Problem::from_points(c, opt); });
+          },
+          py::arg("cities"), py::kw_only(), py::arg("scale") = py::none(), py::arg("depot") = py::none(),
+          "A Euclidean instance (no obstacles); the default depot is cities[0].")
+      .def_property_readonly("name", &polymtsp::Problem::name, "instance name or file stem ('' in memory)")
+      .def_property_readonly("scale", &polymtsp::Problem::scale, "world units per map unit")
+      .def_property_readonly("robot_radius", &polymtsp::Problem::robot_radius, "world units (0 without a map)")
+      .def_property_readonly("has_map", &polymtsp::Problem::has_map, "False for a Euclidean instance")
+      .def_property_readonly(
+          "cities", [](const polymtsp::Problem& p) { return to_array(p.input_cities(), p.origin()); },
+          "(n, 2) array of the input cities, map units, input order")
+      .def_property_readonly(
+          "depot",
+          [](const polymtsp::Problem& p) {
+            const Point d = p.depot() + p.origin();
+            return py::make_tuple(d.x, d.y);
+          },
+          "(x, y) of the depot, map units")
+      .def_property_readonly(
+          "depot_city",
+          [](const polymtsp::Problem& p) { return p.depot_is_input_city() ? py::cast(p.depot_input_index()) : py::none(); },
+          "input index of the depot city, or None when the depot is an added point")
+      .def_property_readonly("preprocessing_seconds", &polymtsp::Problem::preprocessing_seconds)
+      .def("__repr__", [](const polymtsp::Problem& p) {
+        return "<polymtsp.Problem '" + p.name() + "': " + std::to_string(p.input_cities().size()) + " cities, " +
+               (p.has_map() ? "map" : "euclidean") + ">";
+      });
+}
+
+void bind_plan(py::module_& m) {
+  py::class_<polymtsp::problem::PlanTour>(m, "Tour", "One robot's closed route.")
+      .def_property_readonly(
+          "cities", [](const polymtsp::problem::PlanTour& t) { return t.cities; },
+          "0-based input positions of the cities, in visiting order, the depot excluded")
+      .def_property_readonly(
+          "length", [](const polymtsp::problem::PlanTour& t) { return t.length; }, "world units")
+      .def_property_readonly(
+          "path", [](const polymtsp::problem::PlanTour& t) { return to_array(t.path); },
+          "(N, 2) array: the closed collision-free polyline from the depot, map units")
+      .def("__repr__", [](const polymtsp::problem::PlanTour& t) {
+        return "<polymtsp.Tour " + std::to_string(t.cities.size()) + " cities, length " + std::to_string(t.length) + ">";
+      });
+  py::class_<PyPlan>(m, "Plan", "Routes for k robots and their measures (plan.json's fields).")
+      .def_property_readonly("solver", [](const PyPlan& p) { return p.plan.solver; })
+      .def_property_readonly("seed", [](const PyPlan& p) { return p.plan.seed; })
+      .def_property_readonly("robots", [](const PyPlan& p) { return p.plan.robots; })
+      .def_property_readonly(
+          "params", [](const PyPlan& p) { return from_json(p.plan.params); }, "every parameter value used, defaults included")
+      .def_property_readonly(
+          "max_length", [](const PyPlan& p) { return p.plan.max_length; }, "L: the longest tour, world units")
+      .def_property_readonly(
+          "total_length", [](const PyPlan& p) { return p.plan.total_length; }, "CE: sum of the tour lengths, world units")
+      .def_property_readonly(
+          "cq", [](const PyPlan& p) { return p.plan.cq; }, "sample std / mean of the tour lengths")
+      .def_property_readonly(
+          "lower_bound", [](const PyPlan& p) { return p.plan.lower_bound; }, "a lower bound on L, world units")
+      .def_property_readonly(
+          "time_s", [](const PyPlan& p) { return p.plan.time_s; }, "solve + path building, seconds")
+      .def_property_readonly("iterations", [](const PyPlan& p) { return p.plan.iterations; })
+      .def_property_readonly(
+          "status", [](const PyPlan& p) { return std::string(polymtsp::solvers::status_name(p.plan.status)); },
+          "'converged', 'iteration_limit' or 'time_limit'")
+      .def_property_readonly(
+          "valid", [](const PyPlan& p) { return p.plan.validation.ok(); }, "the validator's verdict")
+      .def_property_readonly(
+          "tours", [](const PyPlan& p) { return p.plan.tours; }, "one Tour per robot")
+      .def(
+          "to_json", [](const PyPlan& p, bool with_time) { return polymtsp::plan_json_text(*p.problem, p.plan, with_time); },
+          py::arg("with_time") = false,
+          "plan.json text (docs/PLAN_FORMAT.md); time_s is null unless with_time, so equal plans give equal text\n"
+          "(the same text as `polymtsp solve ... --no-time --out plan.json`)")
+      .def("__repr__", [](const PyPlan& p) {
+        return "<polymtsp.Plan " + p.plan.solver + " k=" + std::to_string(p.plan.robots) +
+               ": L = " + std::to_string(p.plan.max_length) + ">";
+      });
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "polymtsp: min-max multi-robot routes in polygonal maps with obstacles (C++ core)";
+  // Bad input: the library's one-line message as a ValueError.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const polymtsp::InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+  bind_problem(m);
+  bind_plan(m);
+  m.def("plan", &py_plan, py::arg("problem"), py::arg("robots"), py::kw_only(), py::arg("solver") = "som-cc", py::arg("seed") = 1,
+        py::arg("time_limit") = py::none(), py::arg("params") = py::none(),
+        "Plans closed routes for `robots` robots from the depot (polymtsp::plan). solver: a name from solvers();\n"
+        "seed: same problem, request and seed give the same plan (without a time limit); time_limit: seconds (> 0);\n"
+        "params: solver parameters by key (see solvers()), the others default. Runs without the GIL; Ctrl-C stops\n"
+        "the solver and raises KeyboardInterrupt. Raises ValueError for a bad request.");
+  m.def(
+      "distances", [](const polymtsp::Problem& pr) { return py_distances(pr); }, py::arg("problem"),
+      "(n, n) array of exact shortest collision-free distances between the input cities, world units, input\n"
+      "order (as `polymtsp distances`)");
+  m.def("sense", &py_sense, py::arg("map"), py::kw_only(), py::arg("range"), py::arg("robot_radius") = py::none(),
+        py::arg("seed") = 1,
+        "(N, 2) array of sensing locations that see all of the map's free space within `range` (world units),\n"
+        "in the file's coordinates, as `polymtsp sense MAP --range D` places them (paper section 6).");
+  m.def(
+      "solvers", [] { return from_json(polymtsp::solvers::registry_json()); },
+      "Every solver: [{name, description, reports_rings, params: [{key, type, min, max, default, unit, help, choices}]}]");
+  m.attr("__version__") = POLYMTSP_PY_VERSION;
+}
