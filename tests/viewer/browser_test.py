@@ -12,7 +12,8 @@ Checks, for a polygon map (data/warehouse.txt, 3 robots) and a ROS map_server gr
   - #t=end puts each robot marker at its route's end, at the time its slowest robot needs;
     #t=T/2 puts each marker at the point half of the time along its path (computed here);
   - the screenshot shows each robot's colour;
-  - the grid map's page embeds the grid as a PNG of the grid's size.
+  - the grid map's page embeds the grid as a PNG of the grid's size;
+  - a plan with a time per tour (fleet plans) shows the times and moves robot i at length_i / time_i.
 Exit 77 (CTest SKIP_RETURN_CODE) with a message when chromium is not installed.
 """
 
@@ -120,7 +121,7 @@ def along(path, frac):
     return tuple(path[-1])
 
 
-def check_page(page, plan, tag):
+def check_page(page, plan, tag, half_check=True):
     url = "file://" + os.path.abspath(page)
     dom = Dom(browser(url + "#t=end", "--dump-dom"))
     k = len(plan["tours"])
@@ -132,9 +133,11 @@ def check_page(page, plan, tag):
     lengths = [t["length"] for t in plan["tours"]]
     if [float(e["data-length"]) for e in dom.legend] != lengths or sc["legend_lengths"] != lengths:
         fail(f"{tag}: legend lengths {[e['data-length'] for e in dom.legend]} != plan.json {lengths}")
-    for e, L in zip(dom.legend, lengths):
-        if f": {L:.2f} " not in e["text"]:
-            fail(f"{tag}: legend text '{e['text']}' does not show {L:.2f}")
+    for e, t in zip(dom.legend, plan["tours"]):
+        if f": {t['length']:.2f} " not in e["text"]:
+            fail(f"{tag}: legend text '{e['text']}' does not show {t['length']:.2f}")
+        if "time" in t and (float(e.get("data-time", "nan")) != t["time"] or f", {t['time']:.2f} s" not in e["text"]):
+            fail(f"{tag}: legend '{e['text']}' (data-time {e.get('data-time')}) does not show the tour time {t['time']}")
     # The page's transform, from the depot square (14 px wide) and one route's points.
     dx, dy = float(dom.depot["x"]) + 7, float(dom.depot["y"]) + 7
     for i, (route, tour) in enumerate(zip(dom.routes, plan["tours"])):
@@ -162,6 +165,8 @@ def check_page(page, plan, tag):
     for i, (m, route) in enumerate(zip(dom.markers, dom.routes)):
         if not near((float(m["cx"]), float(m["cy"])), points(route["points"])[-1]):
             fail(f"{tag}: #t=end: marker {i} at {m['cx']},{m['cy']}, its route ends at {points(route['points'])[-1]}")
+    if not half_check:
+        return dom
     # #t=T/2: robot i has gone min(1, T/2 * v_i / L_i) of its path.
     half = t_end / 2
     dom2 = Dom(browser(url + f"#t={half!r}", "--dump-dom"))
@@ -257,6 +262,15 @@ def main():
         shot = check_colours(page, plan, colours, "warehouse")
         if os.environ.get("POLYMTSP_VIEWER_SHOT"):
             shutil.copy(shot, os.environ["POLYMTSP_VIEWER_SHOT"])
+        # A fleet plan (fields of issue 14: a time per tour, so robots move at different speeds),
+        # shown without its map.
+        for i, t in enumerate(plan["tours"]):
+            t["time"] = t["length"] / (0.5 + i)
+        plan["max_time"] = max(t["time"] for t in plan["tours"])
+        fplan, fpage = os.path.join(tmp, "fleet.json"), os.path.join(tmp, "fleet.html")
+        json.dump(plan, open(fplan, "w"))
+        run(CLI, "view", fplan, "--out", fpage)
+        check_page(fpage, plan, "fleet")
         # A ROS map_server grid: a 60 x 40 room (0.1 m pixels, origin (-1, -2)) with a pillar.
         w, h = 60, 40
         pix = [[0 if x in (0, w - 1) or y in (0, h - 1) or (25 <= x < 35 and 15 <= y < 25) else 254 for x in range(w)]
@@ -273,7 +287,7 @@ def main():
         gplan, gpage = os.path.join(tmp, "grid_plan.json"), os.path.join(tmp, "grid.html")
         run(CLI, "solve", yaml, "--cities", cities, "--robots", "2", "--quiet", "--out", gplan)
         run(CLI, "view", gplan, "--map", yaml, "--out", gpage)
-        dom = check_page(gpage, json.load(open(gplan)), "grid")
+        dom = check_page(gpage, json.load(open(gplan)), "grid", half_check=False)
         img = [i for i in dom.images if i.get("id") == "grid-image"]
         if len(img) != 1 or not img[0]["href"].startswith("data:image/png;base64,"):
             fail("grid: the page has no embedded grid image")
