@@ -66,7 +66,7 @@ class Dom(html.parser.HTMLParser):
     def __init__(self, text):
         super().__init__()
         self.routes, self.markers, self.goals, self.legend, self.images, self.depot = [], [], [], [], [], None
-        self.selfcheck, self._in, self._goal = None, None, None
+        self.selfcheck, self._in, self._open_goal = None, None, False
         self.feed(text)
 
     def handle_starttag(self, tag, attrs):
@@ -77,7 +77,10 @@ class Dom(html.parser.HTMLParser):
         elif tag == "circle" and cls == "marker":
             self.markers.append(a)
         elif tag == "g" and cls == "goal":
-            self.goals.append(a)
+            self.goals.append(dict(a, title=""))
+            self._open_goal = True
+        elif tag == "title" and self.goals and self._in is None and self._open_goal:
+            self._in = "goal-title"
         elif tag == "rect" and cls == "depot":
             self.depot = a
         elif tag == "image":
@@ -90,12 +93,16 @@ class Dom(html.parser.HTMLParser):
             self.selfcheck = ""
 
     def handle_endtag(self, tag):
-        if tag in ("span", "pre"):
+        if tag in ("span", "pre", "title"):
             self._in = None
+        if tag == "g":
+            self._open_goal = False
 
     def handle_data(self, data):
         if self._in == "legend":
             self.legend[-1]["text"] += data
+        elif self._in == "goal-title":
+            self.goals[-1]["title"] += data
         elif self._in == "selfcheck":
             self.selfcheck += data
 
@@ -121,9 +128,11 @@ def along(path, frac):
     return tuple(path[-1])
 
 
-def check_page(page, plan, tag, half_check=True):
+def check_page(page, plan, tag, half_check=True, shot=None):
     url = "file://" + os.path.abspath(page)
-    dom = Dom(browser(url + "#t=end", "--dump-dom"))
+    # One browser run dumps the DOM and, when asked, takes the screenshot too.
+    extra = [f"--screenshot={shot}", "--window-size=1200,1000"] if shot else []
+    dom = Dom(browser(url + "#t=end", "--dump-dom", *extra))
     k = len(plan["tours"])
     if dom.selfcheck is None:
         fail(f"{tag}: the page wrote no self-check (its script did not run?)")
@@ -151,6 +160,10 @@ def check_page(page, plan, tag, half_check=True):
             fail(f"{tag}: robot {i}: goal numbers {[g['data-order'] for g in goals]}")
         if [int(g["data-input"]) for g in goals] != tour["cities"]:
             fail(f"{tag}: robot {i}: goal input indices differ from plan.json's cities")
+        for g in goals:  # the hover text
+            want = f"robot {tour.get('robot', i + 1)}, goal {g['data-order']} of {len(goals)}, input city {g['data-input']}"
+            if g["title"] != want:
+                fail(f"{tag}: goal hover text '{g['title']}', expected '{want}'")
     # Scale: page px per map unit, from the first route's extent in both frames.
     p0 = plan["tours"][0]["path"]
     q0 = points(dom.routes[0]["points"])
@@ -219,9 +232,7 @@ def png_pixels(data):
     return w, h, bpp, rows
 
 
-def check_colours(page, plan, colours, tag):
-    shot = os.path.join(os.path.dirname(page), "shot.png")
-    browser("file://" + os.path.abspath(page), f"--screenshot={shot}", "--window-size=1200,1000")
+def check_colours(shot, colours, tag):
     w, h, bpp, rows = png_pixels(open(shot, "rb").read())
     counts = {c: 0 for c in colours}
     want = {c: tuple(int(c[i:i + 2], 16) for i in (1, 3, 5)) for c in colours}
@@ -234,7 +245,6 @@ def check_colours(page, plan, colours, tag):
     for c, n in counts.items():
         if n < 50:
             fail(f"{tag}: screenshot {w}x{h} has {n} pixels of robot colour {c}")
-    return shot
 
 
 def colours_of(page):
@@ -255,11 +265,12 @@ def main():
         run(CLI, "solve", wh, "--robots", "3", "--seed", "1", "--quiet", "--out", plan_path)
         run(CLI, "view", plan_path, "--map", wh, "--out", page)
         plan = json.load(open(plan_path))
-        check_page(page, plan, "warehouse")
+        shot = os.path.join(tmp, "shot.png")
+        check_page(page, plan, "warehouse", shot=shot)
         colours = colours_of(page)
         if len(set(colours)) != 3:
             fail(f"robot colours not distinct: {colours}")
-        shot = check_colours(page, plan, colours, "warehouse")
+        check_colours(shot, colours, "warehouse")
         if os.environ.get("POLYMTSP_VIEWER_SHOT"):
             shutil.copy(shot, os.environ["POLYMTSP_VIEWER_SHOT"])
         # A fleet plan (fields of issue 14: a time per tour, so robots move at different speeds),
