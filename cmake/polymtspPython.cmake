@@ -1,7 +1,7 @@
 # The Python module `polymtsp` (pybind11, issue 17): python/polymtsp_module.cpp compiled into
 # polymtsp/_core*.so next to the package's pure-Python files, in <build>/python so that
 # PYTHONPATH=<build>/python imports it from the build tree; `cmake --install` copies the package
-# into POLYMTSP_PYTHON_INSTALL_DIR (default: the interpreter's site-packages, platlib).
+# into POLYMTSP_PYTHON_INSTALL_DIR (default PREFIX/lib/python3.X/dist-packages).
 # On by default when Python 3 (interpreter + development files) and pybind11 are found, except in
 # sanitizer builds (an ASan-instrumented extension cannot load into an uninstrumented python) and
 # when embedded with add_subdirectory().
@@ -54,14 +54,11 @@ add_dependencies(polymtsp_python polymtsp_python_package)
 if(NOT POLYMTSP_INSTALL)
   return()
 endif()
-# The interpreter's own platlib (Debian: /usr/local/lib/python3.X/dist-packages, on its sys.path and
-# outside the package manager's /usr/lib/python3/dist-packages).
-execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
-                OUTPUT_VARIABLE polymtsp_platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
-if(NOT polymtsp_platlib)
-  set(polymtsp_platlib ${Python3_SITEARCH})
-endif()
-set(POLYMTSP_PYTHON_INSTALL_DIR "${polymtsp_platlib}" CACHE PATH "Where cmake --install puts the polymtsp Python package")
+# Relative to the install prefix, so `cmake --install --prefix DIR` stages it under DIR like the
+# rest: with the default prefix /usr/local this is Debian's platlib for local installs
+# (/usr/local/lib/python3.X/dist-packages, on the interpreter's sys.path).
+set(POLYMTSP_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+    CACHE PATH "Where cmake --install puts the polymtsp Python package (relative: under the install prefix)")
 install(TARGETS polymtsp_python LIBRARY DESTINATION ${POLYMTSP_PYTHON_INSTALL_DIR}/polymtsp COMPONENT python)
 foreach(f ${polymtsp_python_files})
   install(FILES ${PROJECT_SOURCE_DIR}/python/polymtsp/${f} DESTINATION ${POLYMTSP_PYTHON_INSTALL_DIR}/polymtsp COMPONENT python)

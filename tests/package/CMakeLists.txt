@@ -35,3 +35,12 @@ set_tests_properties(package_pkg_config PROPERTIES FIXTURES_REQUIRED polymtsp_st
 add_test(NAME package_add_subdirectory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.sh
          ${CMAKE_CURRENT_BINARY_DIR}/add_subdirectory ${example} 3 ${consumer_args} -DPOLYMTSP_SOURCE_DIR=${PROJECT_SOURCE_DIR})
 set_tests_properties(package_add_subdirectory PROPERTIES LABELS slow TIMEOUT 900)
+
+# The installed Python package imports from the staged prefix (not from the build tree) and plans.
+if(POLYMTSP_PYTHON)
+  add_test(NAME package_python COMMAND ${Python3_EXECUTABLE} -c
+           "import polymtsp, sys; assert polymtsp.__file__.startswith(sys.argv[1]), polymtsp.__file__; pr = polymtsp.Problem.from_points([(0, 0), (1, 0), (0, 1), (1, 1)]); print('installed', polymtsp.plan(pr, robots=2).max_length > 0)"
+           ${stage})
+  set_tests_properties(package_python PROPERTIES FIXTURES_REQUIRED polymtsp_stage PASS_REGULAR_EXPRESSION "installed True"
+                       ENVIRONMENT "PYTHONPATH=${stage}/${POLYMTSP_PYTHON_INSTALL_DIR}")
+endif()
