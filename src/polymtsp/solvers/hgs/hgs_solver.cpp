@@ -1,0 +1,140 @@
+#include "polymtsp/solvers/hgs/hgs_solver.hpp"
+
+#include <limits>
+
+#include "polymtsp/solvers/hgs/genetic.hpp"
+
+namespace polymtsp::solvers::hgs {
+
+std::vector<ParamSpec> param_specs(const HgsParams& d) {
+  constexpr double kMax = std::numeric_limits<int>::max();
+  return {
+      {"iterations",
+       ParamType::Integer,
+       0,
+       kMax,
+       d.iterations,
+       "iterations",
+       "offspring generated (crossover, Split, local search); the deterministic budget",
+       {}},
+      {"population", ParamType::Integer, 2, 10000, d.population, "individuals", "minimum population size mu", {}},
+      {"initial",
+       ParamType::Integer,
+       1,
+       10000,
+       d.initial,
+       "individuals",
+       "individuals built from constructed tours at the start and at each restart",
+       {}},
+      {"generation",
+       ParamType::Integer,
+       1,
+       10000,
+       d.generation,
+       "individuals",
+       "offspring added before survivor selection cuts back to mu",
+       {}},
+      {"elite", ParamType::Integer, 0, 10000, d.elite, "individuals", "members the biased fitness protects by cost", {}},
+      {"close", ParamType::Integer, 1, 10000, d.close, "individuals", "nearest members averaged for the diversity", {}},
+      {"granularity", ParamType::Integer, 1, kMax, d.granularity, "goals", "neighbour list length of each goal", {}},
+      {"restart_after",
+       ParamType::Integer,
+       1,
+       kMax,
+       d.restart_after,
+       "iterations",
+       "new population (best kept) after this many offspring without a better best",
+       {}},
+      {"penalty", ParamType::Real, 0, 1e9, d.penalty, "", "weight of a battery-limit excess time in a route's cost", {}},
+      {"init_noise",
+       ParamType::Real,
+       0,
+       1,
+       d.init_noise,
+       "",
+       "initial tours: probability of taking the second nearest free goal per step",
+       {}},
+      {"pair_acceptance",
+       ParamType::Integer,
+       0,
+       1,
+       d.pair_acceptance,
+       "",
+       "0: accept by the longest route then the total; 1: by the two changed routes' larger cost then their sum",
+       {}},
+      {"seed_solver",
+       ParamType::Choice,
+       0,
+       0,
+       d.seed_solver,
+       "",
+       "solver whose solution seeds the population (uniform fleet visiting every city)",
+       {"none", "som-cc", "som-cc+genius"}},
+      {"seed_max_goals", ParamType::Integer, 0, kMax, d.seed_max_goals, "goals", "seed only up to this many goals", {}},
+      {"focus", ParamType::Integer, 0, 2, d.focus, "", "1: relocate the longest route's goals to every position", {}},
+  };
+}
+
+HgsParams params_from(const ParamValues& v) {
+  HgsParams p;
+  p.iterations = v.integer("iterations");
+  p.population = v.integer("population");
+  p.generation = v.integer("generation");
+  p.initial = v.integer("initial");
+  p.elite = v.integer("elite");
+  p.close = v.integer("close");
+  p.granularity = v.integer("granularity");
+  p.restart_after = v.integer("restart_after");
+  p.penalty = v.real("penalty");
+  p.init_noise = v.real("init_noise");
+  p.focus = v.integer("focus");
+  p.seed_max_goals = v.integer("seed_max_goals");
+  p.seed_solver = v.choice("seed_solver");
+  p.pair_acceptance = v.integer("pair_acceptance");
+  return p;
+}
+
+namespace {
+
+std::vector<std::vector<int>> id_order_runs(int goals, int k) {
+  std::vector<std::vector<int>> tours(static_cast<size_t>(k));
+  for (int g = 1; g <= goals; ++g) tours[static_cast<size_t>(static_cast<long long>(g - 1) * k / goals)].push_back(g);
+  return tours;
+}
+
+}  // namespace
+
+SolveResult solve(const SolverContext& ctx, const HgsParams& params) {
+  const int n = goal_count(ctx);
+  check_robots(ctx.robots, n);
+  SolveResult res;
+  const std::optional<Instance> ins =
+      Instance::build(ctx.oracle, ctx.scale, n, fleet_of(ctx), params.granularity, params.penalty, ctx.stop);
+  if (!ins) {
+    res.status = SolveStatus::TimeLimit;
+    res.tours = id_order_runs(n, ctx.robots);
+    return res;
+  }
+  Genetic ga(*ins, params, ctx.seed, ctx.stop, ctx.observer);
+  std::vector<std::vector<int>> seed;
+  if (params.seed_solver != "none" && n <= params.seed_max_goals && is_uniform(fleet_of(ctx)) &&
+      n == ctx.oracle.city_count() - 1) {
+    const SolverInfo& seeder = find_solver(params.seed_solver);
+    const Observer quiet;  // the seed's epochs are not this run's iterations
+    const SolverContext sub{ctx.oracle, ctx.scale, ctx.diagonal, ctx.robots, ctx.seed, ctx.stop, quiet, ctx.goals, ctx.fleet};
+    seed = seeder.solve(sub, resolve_params(seeder, nlohmann::json::object())).tours;
+  }
+  const Individual best = ga.run(res.status, res.iterations, seed.empty() ? nullptr : &seed);
+  res.tours = best.routes;
+  return res;
+}
+
+SolverInfo describe_hgs() {
+  return {"hgs",
+          "hybrid genetic search for the min-max mTSP: giant tours, exact min-max Split, OX, granular local search, "
+          "broken-pairs diversity",
+          param_specs(HgsParams{}), false,
+          [](const SolverContext& ctx, const ParamValues& v) { return solve(ctx, params_from(v)); }};
+}
+
+}  // namespace polymtsp::solvers::hgs

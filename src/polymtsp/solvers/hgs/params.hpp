@@ -1,0 +1,57 @@
+#pragma once
+// Every parameter of the hybrid genetic search (HGS) in one place, with its default, unit and
+// limits. The registry row (hgs_solver.cpp) builds its schema from these defaults, so a default
+// lives here only.
+#include <cstdint>
+#include <string>
+
+namespace polymtsp::solvers::hgs {
+
+struct HgsParams {
+  /// Offspring generated (crossover + Split + local search each), iterations, >= 0. The
+  /// deterministic budget: the same input, seed and iterations give the same plan. A time
+  /// limit stops earlier (then the status is time_limit).
+  int iterations = 3000;
+  /// Minimum population size mu (Vidal 2012 §4), individuals, >= 2.
+  int population = 10;
+  /// Individuals educated from constructed tours at the start and at each restart, >= 1; the
+  /// population then grows by offspring. Fewer than mu gets offspring going sooner, which is
+  /// what a short time budget needs.
+  int initial = 10;
+  /// Generation size lambda: offspring added before survivor selection cuts back to mu,
+  /// individuals, >= 1.
+  int generation = 20;
+  /// Elite individuals protected by the biased fitness (cost rank dominates), >= 0, < population.
+  int elite = 4;
+  /// Closest individuals averaged for the diversity contribution (broken-pairs distance), >= 1.
+  int close = 5;
+  /// Granularity: each goal's neighbour list holds its `granularity` nearest goals, >= 1.
+  int granularity = 12;
+  /// Restart (keep the best, draw a new population) after this many offspring without a better
+  /// best solution, iterations, >= 1.
+  int restart_after = 1500;
+  /// Penalty weight on a battery-limit excess: route cost = time + penalty x excess time
+  /// (excess length x scale / speed), dimensionless, >= 0.
+  double penalty = 100;
+  /// Initial tours: randomised nearest neighbour taking the second nearest free goal with this
+  /// probability per step, in [0, 1].
+  double init_noise = 0.3;
+  /// Move acceptance in the local search. Global (0): lexicographic over the whole solution,
+  /// the longest route cost then the total. Pair (1): over the two changed routes, their larger
+  /// cost then their sum (never raises the longest route either; balances the routes off the
+  /// critical one too).
+  int pair_acceptance = 0;
+  /// Seed the population with this registry solver's solution (issue 15 item 1): "none",
+  /// "som-cc" or "som-cc+genius"; only for a uniform fleet visiting every city (those solvers
+  /// know no fleet) and at most `seed_max_goals` goals. The seed is educated like any
+  /// individual, so the result is never worse than the seed.
+  std::string seed_solver = "som-cc";
+  /// See seed_solver, goals. The limit keeps GENIUS's quadratic memory and its unpolled phases
+  /// (until the fleet solvers' time-limit fix lands) away from large instances.
+  int seed_max_goals = 500;
+  /// 1: after each granular descent, try every relocation of the longest route's goals into
+  /// every position of the other routes (focus on the longest route); 0: granular moves only.
+  int focus = 1;
+};
+
+}  // namespace polymtsp::solvers::hgs
