@@ -137,7 +137,8 @@ polymtsp_module(polymtsp_paths
 
 polymtsp_module(polymtsp_problem
   SOURCES src/polymtsp/problem/problem.cpp src/polymtsp/problem/problem_input.cpp src/polymtsp/problem/json_fields.cpp
-          src/polymtsp/problem/solution.cpp src/polymtsp/problem/plan_json.cpp
+          src/polymtsp/problem/solution.cpp src/polymtsp/problem/plan_json.cpp src/polymtsp/problem/fleet.cpp
+          src/polymtsp/solvers/robot_spec.cpp
   DEPS polymtsp_paths polymtsp_text nlohmann_json::nlohmann_json)
 # polymtsp/version.hpp: the project version, generated into the build tree (plan.json, --version).
 # Installed with the other headers (cmake/polymtspInstall.cmake).
@@ -149,7 +150,7 @@ polymtsp_module(polymtsp_export
   DEPS polymtsp_problem yaml-cpp)
 
 polymtsp_module(polymtsp_solvers
-  SOURCES src/polymtsp/solvers/solver.cpp src/polymtsp/solvers/registry.cpp src/polymtsp/solvers/robot_spec.cpp
+  SOURCES src/polymtsp/solvers/solver.cpp src/polymtsp/solvers/registry.cpp
           src/polymtsp/solvers/som/som.cpp
           src/polymtsp/solvers/som/som_solver.cpp src/polymtsp/solvers/genius/geni.cpp src/polymtsp/solvers/genius/genius.cpp
           src/polymtsp/solvers/genius/genius_solver.cpp src/polymtsp/solvers/hybrid/som_genius.cpp

@@ -87,6 +87,9 @@ CLI::Option* add_real(CLI::App* c, const std::string& flags, Target& target, Rea
 }
 
 constexpr int kIntMax = std::numeric_limits<int>::max();
+// Exit status of `solve` when the plan it wrote is infeasible (a route over its robot's
+// max_length, issue 14); 2 is bad input, 3 also out of memory, 4 an internal error.
+constexpr int kExitInfeasible = 3;
 constexpr uint64_t kSeedMax = std::numeric_limits<uint64_t>::max();
 // More preprocessing threads than this only add overhead on any machine we know of; refusing
 // them avoids a std::system_error (an "internal error") when the OS runs out of threads.

@@ -14,6 +14,7 @@
 #include "polymtsp/io/load_problem.hpp"
 #include "polymtsp/io/map_file.hpp"
 #include "polymtsp/plan.hpp"
+#include "polymtsp/problem/fleet.hpp"
 #include "polymtsp/viz/plan_scene.hpp"
 #include "polymtsp/viz/render.hpp"
 
@@ -34,8 +35,34 @@ struct SolveOptions {
   bool labels = false;
   int width = 1000;
   std::map<std::string, std::string> solver_flags;  ///< parameter key -> text given on the command line
+  problem::FleetLists fleet_lists;                  ///< --starts, --ends, --max-length, --speeds
+  std::string fleet_file;                           ///< --fleet
   CommonOptions co;
 };
+
+// The fleet the flags state (docs/FLEET.md), or none: --robots robots at the depot. Also sets
+// so.robots to the fleet's size when --robots was not given.
+std::optional<problem::Fleet> fleet_of_flags(SolveOptions& so) {
+  auto& lists = so.fleet_lists;
+  lists.prefix = "--";
+  if (!so.fleet_file.empty()) {
+    if (problem::any_set(lists))
+      throw InputError("--fleet states every robot: it cannot be combined with --starts, --ends, --max-length or --speeds");
+    problem::Fleet f = problem::fleet_from_json(io::read_text_file(so.fleet_file), so.fleet_file);
+    if (so.robots == 0) so.robots = static_cast<int>(f.robots.size());
+    if (so.robots != static_cast<int>(f.robots.size()))
+      throw InputError(fmt::format("--robots {} does not match the {} robots of {}", so.robots, f.robots.size(), so.fleet_file));
+    return f;
+  }
+  if (!problem::any_set(lists)) {
+    if (so.robots == 0) throw InputError("--robots is required (see polymtsp solve --help)");
+    return std::nullopt;
+  }
+  if (so.robots > 0) lists.robots = so.robots;
+  problem::Fleet f = problem::fleet_from_lists(lists);
+  so.robots = static_cast<int>(f.robots.size());
+  return f;
+}
 
 std::string flag_of(const std::string& key) {
   std::string f = "--" + key;
@@ -117,9 +144,10 @@ Plan plan_with_flags(const Problem& pr, const PlanRequest& rq) {
   }
 }
 
-int cmd_solve(const SolveOptions& so) {
+int cmd_solve(SolveOptions& so) {
   // Request errors (solver, its flags, --frames) come before any file is read.
   const solvers::SolverInfo& solver = solvers::find_solver(so.solver);
+  std::optional<problem::Fleet> fleet = fleet_of_flags(so);
   PlanRequest rq;
   rq.robots = so.robots;
   rq.solver = so.solver;
@@ -151,6 +179,7 @@ int cmd_solve(const SolveOptions& so) {
   pb.labels = so.labels;
   if (outs.enabled(svg_id) || outs.enabled(png_id) || outs.enabled(frames_id)) pb.grid = picture_grid(so.path, file, so.co);
   problem::ProblemOptions po = so.co.to_problem();
+  po.fleet = std::move(fleet);
   if (so.progress || !so.quiet) po.progress = preprocess_progress(so.progress);
   const problem::Problem pr = io::problem_from_file(std::move(file), po, so.co.cities);
   rq.observer = [&](const solvers::Snapshot& s) {
@@ -161,7 +190,8 @@ int cmd_solve(const SolveOptions& so) {
                               viz::render_picture(frame_scene(pr, pb, so.solver, s), viz::ImageFormat::Png, so.width));
   };
   const Plan p = plan_with_flags(pr, rq);
-  if (!p.validation.ok()) throw std::runtime_error("solution failed validation: " + p.validation.detail);  // a bug, not bad input
+  if (!p.validation.ok() && p.feasible)
+    throw std::runtime_error("solution failed validation: " + p.validation.detail);  // a bug, not bad input
   const std::string plan_text = plan_json_text(pr, p, !so.no_time);
   if (outs.enabled(out_id)) outs.set(out_id, plan_text);
   if (outs.enabled(waypoints.id)) waypoints.set(outs, problem::plan_from_json(plan_text, "plan"));
@@ -176,6 +206,13 @@ int cmd_solve(const SolveOptions& so) {
                so.solver, so.robots, pr.size() - 1, so.seed, p.max_length, p.total_length, p.cq, p.lower_bound);
     fmt::print(report, "  {} iterations ({}), time {:.3f} s after {:.3f} s preprocessing\n", p.iterations,
                solvers::status_name(p.status), p.time_s, pr.preprocessing_seconds());
+    if (pr.fleet_is_special())
+      fmt::print(report, "  longest route time {:.4f} s (lower bound {:.4f} s)\n", p.max_time, p.lower_bound);
+  }
+  if (!p.feasible) {
+    // The plan is written (with "feasible": false); exit 3 says no route within the limits was found.
+    fmt::print(stderr, "polymtsp: error: {}\n", problem::over_limit_message(pr, p.solution, p.fleet, pb.unit));
+    return kExitInfeasible;
   }
   return 0;
 }
@@ -195,6 +232,20 @@ int cmd_solvers(bool json) {
     }
   }
   return 0;
+}
+
+// --starts, --ends, --max-length, --speeds, --fleet (docs/FLEET.md).
+void add_fleet_flags(CLI::App* solve, SolveOptions& so) {
+  solve->add_option("--starts", so.fleet_lists.starts,
+                    "robot starts \"x,y;x,y;...\" in map units, one per robot (default: all at the depot)");
+  solve->add_option("--ends", so.fleet_lists.ends,
+                    "start (closed tours, default), open (routes end at their last goal) or \"x,y;...\" one end per robot");
+  add_real(solve, "--max-length", so.fleet_lists.max_length, RealRange::Positive,
+           "battery limit on every robot's route length, world units (exit 3 when no plan within it is found)");
+  solve->add_option("--speeds", so.fleet_lists.speeds,
+                    "robot speeds \"v;v;...\" in world units per second, one per robot (default 1; the objective is the "
+                    "longest route time)");
+  solve->add_option("--fleet", so.fleet_file, "fleet.json: every robot's name, start, end, max_length and speed (docs/FLEET.md)");
 }
 
 // One flag per parameter key of any registered solver; its help lists each solver's default.
@@ -230,7 +281,10 @@ void add_solve_commands(CLI::App& app, Commands& cmds) {
   auto so = std::make_shared<SolveOptions>();
   auto* solve = app.add_subcommand("solve", "plan k closed collision-free routes minimising the longest");
   solve->add_option("PROBLEM", so->path, "map with cities, or instance file")->required();
-  add_integer(solve, "--robots,-k", so->robots, 1, kIntMax, "number of robots k (>= 1)")->required();
+  add_integer(solve, "--robots,-k", so->robots, 1, kIntMax,
+              "number of robots k (>= 1; with a fleet, default: its size; --starts: robots beyond its points start at the "
+              "depot)");
+  add_fleet_flags(solve, *so);
   solve->add_option("--solver", so->solver, fmt::format("one of: {} (see polymtsp solvers)", solvers::solver_names()))
       ->capture_default_str();
   add_solver_flags(solve, *so);

@@ -305,6 +305,7 @@ TEST(Clearance, ValidatorRejectsPathsCloserThanTheRadius) {
     double len = 0;
     for (size_t i = 0; i + 1 < t.path.size(); ++i) len += distance(t.path[i], t.path[i + 1]);
     t.length = len * pr.scale();
+    t.time = t.length;  // speed 1
     s.tours.push_back(t);
     return problem::validate(pr, s, 1);
   };

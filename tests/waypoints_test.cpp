@@ -72,7 +72,7 @@ TEST(PlanJson, Version2RecordsTheMapGoalsAndWhichPathPointsAreGoals) {
   meta.world_unit = "m";
   const nlohmann::json j = problem::plan_to_json(pr, s, meta);
   EXPECT_EQ(j["format"], "polymtsp-plan");
-  EXPECT_EQ(j["format_version"], problem::kPlanFormatVersion);
+  EXPECT_EQ(j["format_version"], problem::kPlanFormatVersionPlain);
   EXPECT_EQ(j["map_file"], "square_simple.txt");
   EXPECT_EQ(j["map_sha256"], text::sha256_hex(slurp(map)));
   EXPECT_EQ(j["robot_radius"], 0.25);

@@ -5,15 +5,21 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace polymtsp {
 
 namespace {
 
+// The request's k: PlanRequest::robots, or the fleet's size for 0.
+int robots_of(const Problem& pr, const PlanRequest& rq) {
+  return rq.robots == 0 && pr.has_fleet() ? static_cast<int>(pr.fleet().size()) : rq.robots;
+}
+
 void check_request(const Problem& pr, const PlanRequest& rq) {
-  const int n = pr.size() - 1;
+  const int n = pr.goal_count();
   if (n < 1) throw InputError(fmt::format("{}: no cities to visit besides the depot", pr.name()));
-  solvers::check_robots(rq.robots, n, "robots");
+  solvers::check_robots(robots_of(pr, rq), n, "robots");
   if (rq.time_limit && !(std::isfinite(*rq.time_limit) && *rq.time_limit > 0))
     throw InputError("time_limit", fmt::format("must be a positive number of seconds, got {}", *rq.time_limit));
 }
@@ -25,6 +31,7 @@ std::vector<problem::PlanTour> input_tours(const Problem& pr, const problem::Sol
     problem::PlanTour pt;
     for (int c : t.cities) pt.cities.push_back(pr.input_index(c));
     pt.length = t.length;
+    pt.time = t.time;
     for (const auto& p : t.path) pt.path.push_back(p + o);
     out.push_back(std::move(pt));
   }
@@ -38,21 +45,31 @@ Plan plan(const Problem& pr, const PlanRequest& rq) {
   const solvers::SolverInfo& solver = solvers::find_solver(rq.solver);
   const solvers::ParamValues values = solvers::resolve_params(solver, rq.params);
   check_request(pr, rq);
-  const solvers::SolverContext ctx{pr.oracle(), pr.scale(), pr.diagonal(), rq.robots, rq.seed, stop, rq.observer};
-  const solvers::SolveResult res = solver.solve(ctx, values);
+  const int k = robots_of(pr, rq);
   Plan p;
+  p.fleet = pr.robot_specs(k);
+  solvers::SolverContext ctx{pr.oracle(), pr.scale(), pr.diagonal(), k, rq.seed, stop, rq.observer};
+  ctx.goals = pr.goal_count();
+  // Null for the paper's fleet, stated or not: the solvers' single-depot path, the same plan.
+  ctx.fleet = solvers::is_uniform(p.fleet) ? nullptr : &p.fleet;
+  const solvers::SolveResult res = solver.solve(ctx, values);
   p.solver = solver.name;
   p.seed = rq.seed;
-  p.robots = rq.robots;
+  p.robots = k;
   p.params = values.json();
   p.iterations = res.iterations;
   p.status = res.status;
-  p.solution = problem::build_solution(pr, res.tours);
+  if (res.tours.size() != p.fleet.size())  // a solver bug; build_solution needs one tour per robot
+    throw std::logic_error(fmt::format("solver {} returned {} tours for {} robots", solver.name, res.tours.size(), k));
+  p.solution = problem::build_solution(pr, res.tours, p.fleet);
   p.time_s = stop.elapsed();
-  p.validation = problem::validate(pr, p.solution, rq.robots);
-  p.lower_bound = problem::lower_bound(pr, rq.robots);
+  p.validation = problem::validate(pr, p.solution, p.fleet);
+  p.lower_bound = problem::lower_bound(pr, p.fleet);
   p.check_s = stop.elapsed() - p.time_s;
+  p.feasible = p.validation.status != problem::ValidationStatus::OverLengthLimit;
+  if (!p.feasible) p.over_limit = problem::over_limit_message(pr, p.solution, p.fleet, "");
   p.max_length = p.solution.max_length();
+  p.max_time = p.solution.max_time();
   p.total_length = p.solution.total_length();
   p.cq = p.solution.cq();
   p.tours = input_tours(pr, p.solution);

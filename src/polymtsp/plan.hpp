@@ -31,7 +31,9 @@ using problem::Problem;
 using problem::ProblemOptions;
 
 struct PlanRequest {
-  int robots = 1;                                    ///< k, 1 <= k <= number of cities besides the depot
+  /// k, 1 <= k <= number of goals. With a fleet (ProblemOptions::fleet) k must be its size; 0
+  /// stands for that size.
+  int robots = 1;
   std::string solver = "som-cc";                     ///< a registry name (solvers::solver_names())
   uint64_t seed = 1;                                 ///< same problem, request and seed: same plan (without a time limit)
   std::optional<double> time_limit;                  ///< seconds on the run's clock (> 0, finite); none: the solver's own rule
@@ -43,11 +45,18 @@ struct Plan {
   std::string solver;
   uint64_t seed = 0;
   int robots = 0;
-  nlohmann::json params;    ///< every parameter value used, defaults included
-  double max_length = 0;    ///< L: the longest tour, world units
+  nlohmann::json params;  ///< every parameter value used, defaults included
+  double max_length = 0;  ///< L: the longest tour, world units
+  double max_time = 0;    ///< the objective: the longest route time, seconds (== L when every speed is 1)
+  /// False when a route is longer than its robot's max_length (validation.status is then
+  /// OverLengthLimit and over_limit says by how much); the plan is still complete and written.
+  bool feasible = true;
+  std::string over_limit;  ///< problem::over_limit_message when not feasible, else ""
+  /// The robots as planned: Problem::robot_specs(robots) (oracle ids, world units).
+  std::vector<solvers::RobotSpec> fleet;
   double total_length = 0;  ///< CE: sum of the tour lengths, world units
   double cq = 0;            ///< sample standard deviation / mean of the tour lengths (0 for k = 1)
-  double lower_bound = 0;   ///< on L, world units (problem::lower_bound)
+  double lower_bound = 0;   ///< on max_time, seconds (problem::lower_bound of the fleet; on L when speeds are 1)
   /// Per robot: cities (0-based positions in Problem::input_cities(), visiting order, the depot
   /// excluded), length (world units) and path (closed polyline from the depot, in the input's
   /// own coordinates, map units).
@@ -58,13 +67,14 @@ struct Plan {
   solvers::SolveStatus status = solvers::SolveStatus::Converged;
   /// The tours in the Problem's terms (oracle ids, local frame): what plan_to_json and pictures use.
   problem::Solution solution;
-  /// The validator's verdict (problem::validate). Not ok only through a bug in a solver.
+  /// The validator's verdict (problem::validate). Not ok only through a bug in a solver, or
+  /// OverLengthLimit (feasible == false).
   problem::Validation validation;
 };
 
 /// Checks the request (solver name, parameters against its schema, robots against the number of
-/// cities, time limit), runs the solver, builds tours with exact lengths and collision-free
-/// paths, validates them and computes the lower bound. Throws InputError naming the field
+/// goals and the fleet, time limit), runs the solver with SolverContext::goals and ::fleet, builds tours with exact lengths and
+/// collision-free paths, validates them and computes the lower bound. Throws InputError naming the field
 /// ("robots", "time_limit", "solver", a parameter key) for a bad request.
 Plan plan(const Problem& problem, const PlanRequest& request);
 

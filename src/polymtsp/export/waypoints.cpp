@@ -69,15 +69,15 @@ std::vector<Waypoint> tour_waypoints(const problem::PlanTour& t, double scale) {
     w.yaw = yaw[i];
     if (i > 0) length += std::hypot(t.path[i].x - t.path[i - 1].x, t.path[i].y - t.path[i - 1].y);
     w.length = length * scale;
+    // An open route (plan format 3) ends at its last goal: that point is a goal, not an "end".
     if (i == 0)
       w.kind = WaypointKind::Start;
-    else if (i + 1 == t.path.size())
-      w.kind = WaypointKind::End;
     else if (t.path_goal[i] >= 0) {
       w.kind = WaypointKind::Goal;
       w.order = t.path_goal[i];
       w.city = t.cities[w.order];
-    }
+    } else if (i + 1 == t.path.size())
+      w.kind = WaypointKind::End;
     out.push_back(w);
   }
   return out;

@@ -1,7 +1,8 @@
 #pragma once
 // Waypoints robots can follow, from a plan (docs/PLAN_FORMAT.md, "Waypoint files"): CSV, a nav2
 // FollowWaypoints YAML (geometry_msgs/PoseStamped poses per robot) and GeoJSON. Every path point
-// of a tour becomes one waypoint: the depot first ("start") and last ("end"), the tour's goals
+// of a tour becomes one waypoint: the robot's start first ("start": the depot unless the plan
+// has a fleet) and its end last ("end"; an open route's last point is its last goal), the goals
 // ("goal") and the bends of the collision-free path between them ("via"). Coordinates are the
 // plan's (map units: metres in the ROS map frame for ROS maps); lengths are world units.
 #include <optional>

@@ -35,7 +35,7 @@ std::vector<int> goal_positions(const std::vector<Point>& path, const std::vecto
 // The version-2 fields that describe where the plan is valid (docs/PLAN_FORMAT.md).
 void add_provenance(nlohmann::json& j, const Problem& pr, const PlanMeta& meta) {
   j["format"] = kPlanFormat;
-  j["format_version"] = kPlanFormatVersion;
+  j["format_version"] = pr.fleet_is_special() ? kPlanFormatVersion : kPlanFormatVersionPlain;
   j["polymtsp_version"] = kVersion;
   // Both null when the map was not read from a file (parsed text): there is no file to name.
   const bool from_file = !pr.input().sha256.empty();
@@ -45,6 +45,28 @@ void add_provenance(nlohmann::json& j, const Problem& pr, const PlanMeta& meta) 
   j["map_sha256"] = from_file ? nlohmann::json(pr.input().sha256) : nlohmann::json(nullptr);
   j["robot_radius"] = pr.robot_radius();
   j["world_unit"] = meta.world_unit;
+}
+
+nlohmann::json point_json(Point p) { return {p.x, p.y}; }
+
+// Version 3: the fleet each tour was planned for (docs/PLAN_FORMAT.md).
+void add_fleet(nlohmann::json& j, const Problem& pr, const Solution& s) {
+  const auto fleet = pr.robot_specs(static_cast<int>(s.tours.size()));
+  const Point o = pr.origin();
+  j["max_time"] = s.max_time();
+  j["feasible"] = over_limit_message(pr, s, fleet, "").empty();
+  j["lower_bound_kind"] = "fleet: max(route through one goal alone, start-end, MST'/sum of speeds), seconds";
+  for (size_t r = 0; r < s.tours.size(); ++r) {
+    nlohmann::json& tj = j["tours"][r];
+    const solvers::RobotSpec& rs = fleet[r];
+    const std::string name = pr.robot_name(static_cast<int>(r));
+    tj["robot"] = name.empty() ? nlohmann::json(r) : nlohmann::json(text::escape_invalid_utf8(name));
+    tj["start"] = point_json(pr.oracle_points()[rs.start] + o);
+    tj["end"] = rs.open() ? nlohmann::json(nullptr) : point_json(pr.oracle_points()[rs.end] + o);
+    tj["time"] = s.tours[r].time;
+    tj["speed"] = rs.speed;
+    tj["length_limit"] = std::isfinite(rs.max_length) ? nlohmann::json(rs.max_length) : nlohmann::json(nullptr);
+  }
 }
 
 }  // namespace
@@ -92,6 +114,7 @@ nlohmann::json plan_to_json(const Problem& pr, const Solution& s, const PlanMeta
     tours.push_back(tj);
   }
   j["tours"] = tours;
+  if (pr.fleet_is_special()) add_fleet(j, pr, s);
   return j;
 }
 
@@ -195,7 +218,8 @@ PlanTour read_tour(const PlanReader& rd, const nlohmann::json& tj, const std::st
 
 // Version 2 per tour: goals parallel to cities, path_goal parallel to path, every goal flagged
 // once, in visiting order, at a path point with exactly its coordinates.
-void read_tour_goals(const PlanReader& rd, const nlohmann::json& tj, const std::string& where, PlanTour& tour) {
+void read_tour_goals(const PlanReader& rd, const nlohmann::json& tj, const std::string& where, PlanTour& tour, int version) {
+  const bool open = !tour.end.has_value();
   const size_t n = tour.cities.size();
   const auto& goals = rd.array(rd.field(tj, where, "goals"), where + ".goals", "an array of [x, y] points");
   if (goals.size() != n) rd.fail(where + ".goals", fmt::format("an array of {} points (one per city)", n), goals);
@@ -209,7 +233,13 @@ void read_tour_goals(const PlanReader& rd, const nlohmann::json& tj, const std::
     const int g = static_cast<int>(rd.integer(flags[i], at, -1, static_cast<long long>(n) - 1));
     tour.path_goal.push_back(g);
     if (g < 0) continue;
-    if (i == 0 || i + 1 == flags.size()) rd.fail(at, "-1 (the first and last path points are the depot)", flags[i]);
+    // A closed or fixed-end route starts and ends off its goals; an open one ends at its last.
+    if (!open && (i == 0 || i + 1 == flags.size()))
+      rd.fail(at,
+              version < 3 ? "-1 (the first and last path points are the depot)"
+                          : "-1 (the first and last path points are the start and end)",
+              flags[i]);
+    if (open && i == 0 && flags.size() > 1) rd.fail(at, "-1 (the first path point is the start)", flags[i]);
     if (g != next) rd.fail(at, fmt::format("-1 or {} (goals are flagged once each, in visiting order)", next), flags[i]);
     if (!geometry::same_coordinates(tour.path[i], tour.goals[g]))
       throw InputError(
@@ -218,6 +248,28 @@ void read_tour_goals(const PlanReader& rd, const nlohmann::json& tj, const std::
   }
   if (next != static_cast<int>(n))
     throw InputError(fmt::format("{}: {}.path_goal flags {} of the {} goals", rd.source(), where, next, n));
+}
+
+// Version 3 per tour: its robot and where it starts and ends; the path must agree.
+void read_tour_fleet(const PlanReader& rd, const nlohmann::json& tj, const std::string& where, size_t index, PlanTour& tour) {
+  const auto& robot = rd.field(tj, where, "robot");
+  tour.robot = static_cast<int>(index);
+  if (robot.is_string())
+    tour.robot_name = robot.get<std::string>();
+  else if (rd.integer(robot, where + ".robot", 0, std::numeric_limits<int>::max()) != static_cast<long long>(index))
+    rd.fail(where + ".robot", fmt::format("a name or {} (the tour's index)", index), robot);
+  tour.start = rd.point(rd.field(tj, where, "start"), where + ".start");
+  const auto& end = rd.field(tj, where, "end");
+  tour.end = end.is_null() ? std::nullopt : std::optional<Point>(rd.point(end, where + ".end"));
+  tour.time = rd.number(rd.field(tj, where, "time"), where + ".time", "a number >= 0", 0);
+  tour.speed = rd.number(rd.field(tj, where, "speed"), where + ".speed", "a number > 0", std::numeric_limits<double>::min());
+  const auto& limit = rd.field(tj, where, "length_limit");
+  if (!limit.is_null())
+    tour.length_limit = rd.number(limit, where + ".length_limit", "null or a number > 0", std::numeric_limits<double>::min());
+  if (!geometry::same_coordinates(tour.path.front(), tour.start))
+    throw InputError(fmt::format("{}: {}.path[0] is not at {}.start", rd.source(), where, where));
+  if (tour.end && !geometry::same_coordinates(tour.path.back(), *tour.end))
+    throw InputError(fmt::format("{}: {}.path ends elsewhere than {}.end", rd.source(), where, where));
 }
 
 // Version 2 plan-wide fields: provenance (map, version) and units.
@@ -265,11 +317,24 @@ PlanFile plan_from_json(const nlohmann::json& j, const std::string& source) {
   const auto& tours = rd.array(rd.field(j, "", "tours"), "tours", "an array of tours");
   if (tours.size() != static_cast<size_t>(plan.robots))
     rd.fail("tours", fmt::format("an array of {} tours (robots = {})", plan.robots, plan.robots), tours);
+  if (plan.format_version >= 3) {
+    plan.max_time = rd.number(rd.field(j, "", "max_time"), "max_time", "a number >= 0", 0);
+    const auto& feasible = rd.field(j, "", "feasible");
+    if (!feasible.is_boolean()) rd.fail("feasible", "true or false", feasible);
+    plan.feasible = feasible.get<bool>();
+  }
   for (size_t t = 0; t < tours.size(); ++t) {
     const std::string where = fmt::format("tours[{}]", t);
-    plan.tours.push_back(read_tour(rd, tours[t], where));
-    if (plan.format_version >= 2) read_tour_goals(rd, tours[t], where, plan.tours.back());
+    PlanTour& tour = plan.tours.emplace_back(read_tour(rd, tours[t], where));
+    // Older versions: the paper's fleet (closed at the depot, speed 1).
+    tour.robot = static_cast<int>(t);
+    tour.start = plan.depot;
+    tour.end = plan.depot;
+    tour.time = tour.length;
+    if (plan.format_version >= 3) read_tour_fleet(rd, tours[t], where, t, tour);
+    if (plan.format_version >= 2) read_tour_goals(rd, tours[t], where, tour, plan.format_version);
   }
+  if (plan.format_version < 3) plan.max_time = plan.max_length;
   return plan;
 }
 

@@ -17,7 +17,9 @@ namespace polymtsp::problem {
 /// accepts every version up to this one; the version goes up when a field changes meaning or a
 /// required field is added (docs/PLAN_FORMAT.md, "Versions").
 inline constexpr const char* kPlanFormat = "polymtsp-plan";
-inline constexpr int kPlanFormatVersion = 2;
+inline constexpr int kPlanFormatVersion = 3;
+/// The version written for plans of the paper's fleet (no fleet fields).
+inline constexpr int kPlanFormatVersionPlain = 2;
 
 /// Name of the world unit when the map does not say (lengths are then "world units").
 inline constexpr const char* kDefaultWorldUnit = "unit";
@@ -42,6 +44,14 @@ struct PlanTour {
   std::vector<Point> path;     ///< map units
   std::vector<Point> goals;    ///< version 2: the cities' coordinates (map units), parallel to `cities`; empty in version 1
   std::vector<int> path_goal;  ///< version 2: per path point, its position in `goals`, or -1; empty in version 1
+  // Version 3 (defaults for older versions: the tour's index, the depot, closed, speed 1):
+  int robot = 0;                       ///< the tour's robot, 0-based (its position in `tours`)
+  std::string robot_name;              ///< its name ("robot" was a string), else ""
+  Point start{};                       ///< map units; older versions: the depot
+  std::optional<Point> end;            ///< map units; none: an open route (ends at its last goal)
+  double time = 0;                     ///< seconds; older versions: length (speed 1)
+  double speed = 1;                    ///< world units per second
+  std::optional<double> length_limit;  ///< the robot's max_length, world units; none: no limit
 };
 
 /// A plan read back from plan.json: what pictures and waypoint exports need.
@@ -52,6 +62,8 @@ struct PlanFile {
   int robots = 0;
   Point depot{};          ///< map units
   double max_length = 0;  ///< L, world units
+  double max_time = 0;    ///< the longest route time, seconds; older versions: max_length
+  bool feasible = true;   ///< version 3: false when a route is over its length_limit
   double scale = 1;       ///< world units per map unit (version 1 plans without "scale": 1)
   std::vector<PlanTour> tours;
   // Version 2 (defaults for version 1):
@@ -67,7 +79,9 @@ struct PlanFile {
 /// [x, y])); coordinates finite. A plan with format_version (1 or 2; absent means 1) must have
 /// format "polymtsp-plan"; version 2 also needs the version-2 fields of docs/PLAN_FORMAT.md, with
 /// goals parallel to cities and path_goal parallel to path, each goal at its path point exactly,
-/// once, in visiting order. Other fields are ignored (newer writers may add some). Throws
+/// once, in visiting order. Version 3 also needs max_time, feasible and per tour robot (name
+/// or index), start, end (or null), time, speed and length_limit (or null); each path starts
+/// at its start and, unless open, ends at its end. Other fields are ignored (newer writers may add some). Throws
 /// InputError "SOURCE: FIELD must be ..., got ..." naming the first bad field, e.g.
 /// "tours[0].path[3]".
 PlanFile plan_from_json(const std::string& json_text, const std::string& source);

@@ -348,6 +348,57 @@ OracleCities oracle_cities(const ProblemInput& in, const DepotChoice& dc, const 
   return oc;
 }
 
+// The fleet in oracle ids: each distinct start or fixed end that is not the depot becomes a
+// terminal, appended after the goals (so the oracle gives its exact distances and paths).
+struct FleetIds {
+  std::vector<Point> terminals;  ///< local frame, oracle ids first_id, first_id + 1, ...
+  std::vector<solvers::RobotSpec> specs;
+  std::vector<std::string> names;
+};
+
+// Why `p` (local frame, not in the free space the robots move in) is refused, for a message.
+std::string outside_reason(const geometry::Domain& original, Point p, double radius) {
+  if (original.locate(p) == geometry::PointLocation::Outside) return "is outside the map or inside an obstacle";
+  if (radius > 0) return fmt::format("is within the robot radius {} of an obstacle or the border", radius);
+  return "is not reachable from the depot (separate free-space component)";
+}
+
+// `env` and `original`: the depot's free-space component and the map before inflation (both null
+// without a map, where every finite point is a valid terminal).
+FleetIds fleet_ids(const Fleet& fleet, const ProblemInput& in, const OracleCities& oc, const mesh::Environment* env,
+                   const geometry::Domain* original, double radius) {
+  check_fleet(fleet, "");
+  FleetIds ids;
+  const int first_id = static_cast<int>(oc.points.size());
+  // Oracle id of point `given` (input frame): the depot, an earlier terminal or a new one.
+  auto id_of = [&](Point given, const std::string& label) {
+    const Point p = given - in.origin;
+    if (geometry::same_coordinates(p, oc.depot)) return 0;
+    for (size_t t = 0; t < ids.terminals.size(); ++t)
+      if (geometry::same_coordinates(p, ids.terminals[t])) return first_id + static_cast<int>(t);
+    if (env && env->locate(p) < 0)
+      throw InputError(fmt::format("{} ({}, {}) {}", label, given.x, given.y, outside_reason(*original, p, radius)));
+    ids.terminals.push_back(p);
+    return first_id + static_cast<int>(ids.terminals.size()) - 1;
+  };
+  for (size_t i = 0; i < fleet.robots.size(); ++i) {
+    const Robot& r = fleet.robots[i];
+    const auto label = [&](const std::string& l, const char* field) {
+      return l.empty() ? fmt::format("robots[{}].{}", i, field) : l;
+    };
+    solvers::RobotSpec spec;
+    spec.start = r.start ? id_of(*r.start, label(r.start_label, "start")) : 0;
+    spec.end = r.end == EndKind::Open    ? solvers::kOpenEnd
+               : r.end == EndKind::Start ? spec.start
+                                         : id_of(r.end_point, label(r.end_label, "end"));
+    spec.speed = r.speed;
+    spec.max_length = r.max_length;
+    ids.specs.push_back(spec);
+    ids.names.push_back(r.name);
+  }
+  return ids;
+}
+
 std::unique_ptr<paths::Oracle> build_oracle(const mesh::Environment* env, const std::vector<Point>& points,
                                             geometry::Metric metric, const ProblemOptions& opt) {
   if (!env) return std::make_unique<paths::EuclideanOracle>(points, metric);
@@ -360,7 +411,62 @@ std::unique_ptr<paths::Oracle> build_oracle(const mesh::Environment* env, const 
   }
 }
 
+// Refuses limits no plan can meet (issue 14): every route of a robot with a fixed end is at
+// least its start-end distance, and a goal's route is at least start -> goal -> end (start ->
+// goal when open) by the triangle inequality of shortest paths; a goal no robot can serve so
+// within its max_length makes every plan infeasible. O(goals x robots).
+void check_fleet_limits(const Problem& pr) {
+  const auto& fleet = pr.fleet();
+  for (size_t r = 0; r < fleet.size(); ++r) {
+    const double need = solvers::route_length(pr.oracle(), fleet[r], {}) * pr.scale();
+    if (need > fleet[r].max_length)
+      throw InputError(fmt::format("{}: the shortest route from its start to its end is {:.6g}, above its max_length {:.6g}",
+                                   pr.robot_label(static_cast<int>(r)), need, fleet[r].max_length));
+  }
+  for (int g = 1; g <= pr.goal_count() && !fleet.empty(); ++g) {
+    double best_excess = INFINITY, best_need = 0;
+    size_t best = 0;
+    for (size_t r = 0; r < fleet.size(); ++r) {
+      const double need = solvers::route_length(pr.oracle(), fleet[r], {g}) * pr.scale();
+      if (need - fleet[r].max_length < best_excess) {
+        best_excess = need - fleet[r].max_length;
+        best_need = need;
+        best = r;
+      }
+    }
+    if (best_excess <= 0) continue;
+    const Point at = pr.oracle_points()[g] + pr.origin();
+    throw InputError(fmt::format(
+        "{} at ({}, {}) is out of every robot's reach: the shortest route through it alone is {:.6g} for {}, above its "
+        "max_length {:.6g}",
+        city_name(pr.input(), static_cast<size_t>(pr.input_index(g))), at.x, at.y, best_need,
+        pr.robot_label(static_cast<int>(best)), fleet[best].max_length));
+  }
+}
+
 }  // namespace
+
+std::vector<solvers::RobotSpec> Problem::robot_specs(int k) const {
+  if (fleet_.empty()) return solvers::uniform_fleet(k);
+  if (k != static_cast<int>(fleet_.size()))
+    throw InputError("robots", fmt::format("{} does not match the fleet's {} robots", k, fleet_.size()));
+  return fleet_;
+}
+
+std::string Problem::robot_name(int r) const {
+  return r >= 0 && static_cast<size_t>(r) < robot_names_.size() ? robot_names_[r] : std::string();
+}
+
+std::string Problem::robot_label(int r) const {
+  const std::string name = robot_name(r);
+  return name.empty() ? fmt::format("robot {}", r + 1) : fmt::format("robot {} ({})", r + 1, name);
+}
+
+bool Problem::fleet_is_special() const {
+  if (fleet_.empty()) return false;
+  if (!solvers::is_uniform(fleet_)) return true;
+  return std::any_of(robot_names_.begin(), robot_names_.end(), [](const std::string& n) { return !n.empty(); });
+}
 
 std::string Problem::name() const {
   if (!input_.name.empty()) return input_.name;
@@ -398,6 +504,14 @@ Problem Problem::from_input(ProblemInput in, const ProblemOptions& opt) {
     pr.robot_radius_ = radius;
   }
   OracleCities oc = oracle_cities(in, dc, pr.env_.get());
+  pr.goals_ = static_cast<int>(oc.points.size()) - 1;
+  if (opt.fleet) {
+    FleetIds ids = fleet_ids(*opt.fleet, in, oc, pr.env_.get(), pr.original_.get(), radius);
+    oc.points.insert(oc.points.end(), ids.terminals.begin(), ids.terminals.end());
+    oc.input_index.resize(oc.points.size(), -1);
+    pr.fleet_ = std::move(ids.specs);
+    pr.robot_names_ = std::move(ids.names);
+  }
   pr.depot_ = oc.depot;
   pr.depot_input_ = oc.depot_input;
   pr.points_ = std::move(oc.points);
@@ -405,6 +519,7 @@ Problem Problem::from_input(ProblemInput in, const ProblemOptions& opt) {
   pr.oracle_index_ = std::move(oc.oracle_index);
   pr.oracle_ = build_oracle(pr.env_.get(), pr.points_, in.metric, opt);
   pr.input_ = std::move(in);
+  check_fleet_limits(pr);
   pr.prep_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return pr;
 }

@@ -5,9 +5,11 @@
 // Reading files is io's (io::load_problem); a Problem is built from a ProblemInput, or from
 // polygons and points in memory (from_polygon, from_points).
 //
-// Oracle indexing: solvers see "oracle cities" 0..m-1 where 0 is always the depot and 1..m-1 are
-// the input cities other than the depot, in input order. input_index() and oracle_index() map
-// between the two.
+// Oracle indexing: solvers see "oracle cities" 0..m-1 where 0 is always the depot, 1..goals are
+// the input cities other than the depot, in input order, and goals+1..m-1 are the fleet's
+// terminals: each distinct robot start or fixed end that is not the depot (issue 14; none
+// without a fleet, so m = goals + 1). input_index() and oracle_index() map between input cities
+// and oracle cities.
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,7 +19,9 @@
 #include "polymtsp/mesh/environment.hpp"
 #include "polymtsp/paths/geodesic_oracle.hpp"
 #include "polymtsp/paths/oracle.hpp"
+#include "polymtsp/problem/fleet.hpp"
 #include "polymtsp/problem/problem_input.hpp"
+#include "polymtsp/solvers/robot_spec.hpp"
 
 namespace polymtsp::problem {
 
@@ -38,6 +42,10 @@ struct ProblemOptions {
   int depot_city = 0;                    ///< for DepotRule::InputCity (0-based)
   int threads = 0;                       ///< preprocessing threads (0 = all cores)
   paths::ProgressFn progress;            ///< preprocessing progress (empty: none); see GeodesicOracle
+  /// The robots' starts, ends, limits and speeds (checked with check_fleet, then every start
+  /// and fixed end must lie in the depot's free-space component). None: k robots at the depot,
+  /// closed tours, speed 1, no limit, for whatever k the plan asks (the paper's fleet).
+  std::optional<Fleet> fleet;
 };
 
 /// Parses "center", "X,Y" or "city:I" (throws InputError with the bad text).
@@ -84,10 +92,28 @@ class Problem {
   Point depot() const { return depot_; }
   bool depot_is_input_city() const { return depot_input_ >= 0; }
   int depot_input_index() const { return depot_input_; }
-  /// Number of oracle cities (depot + the other cities).
+  /// Number of oracle cities (depot + goals + terminals).
   int size() const { return static_cast<int>(points_.size()); }
+  /// Number of goals to visit: oracle ids 1..goal_count() (the input cities but the depot).
+  int goal_count() const { return goals_; }
+  /// True when ProblemOptions::fleet was given.
+  bool has_fleet() const { return !fleet_.empty(); }
+  /// The given fleet resolved to oracle ids (empty without one): RobotSpec::start / end are 0
+  /// (the depot) or ids above goal_count(); max_length in world units.
+  const std::vector<solvers::RobotSpec>& fleet() const { return fleet_; }
+  /// The fleet of a plan with k robots: fleet() when given (then k must equal its size; throws
+  /// InputError "robots K does not match the fleet's N robots"), else solvers::uniform_fleet(k).
+  std::vector<solvers::RobotSpec> robot_specs(int k) const;
+  /// Robot r's name from the fleet, or "" (no name, no fleet).
+  std::string robot_name(int r) const;
+  /// How messages name robot r (0-based): "robot 3" (1-based, as pictures number them), with its
+  /// name when it has one: "robot 3 (alpha)".
+  std::string robot_label(int r) const;
+  /// True when the plan's fleet differs from the paper's (robot_specs(k) not solvers::is_uniform,
+  /// or a robot has a name): plan.json then records it (format version 3).
+  bool fleet_is_special() const;
   const std::vector<Point>& oracle_points() const { return points_; }
-  /// Input city (0-based) of an oracle city; -1 for an added depot (oracle city 0).
+  /// Input city (0-based) of an oracle city; -1 for an added depot (oracle city 0) and for terminals.
   int input_index(int oracle_city) const { return input_index_[oracle_city]; }
   /// Oracle city of input city i (0-based, < input_cities().size()); 0 for the depot city.
   int oracle_index(int input_city) const { return oracle_index_[input_city]; }
@@ -112,6 +138,9 @@ class Problem {
   std::vector<Point> points_;
   std::vector<int> input_index_;
   std::vector<int> oracle_index_;
+  int goals_ = 0;
+  std::vector<solvers::RobotSpec> fleet_;
+  std::vector<std::string> robot_names_;
   Point depot_{};
   int depot_input_ = -1;
   double scale_ = 1.0;

@@ -21,6 +21,13 @@ Scene plan_scene(const problem::Problem& pr, const problem::Solution& s, const s
     for (int c : s.tours[i].cities) goals.push_back(pr.oracle_points()[c]);
     sc.tour_labels.push_back(fmt::format("robot {}: {:.2f} ({} cities)", i + 1, s.tours[i].length, s.tours[i].cities.size()));
   }
+  if (pr.fleet_is_special() && pr.fleet().size() == s.tours.size()) {
+    for (const solvers::RobotSpec& r : pr.fleet()) {
+      sc.robot_starts.push_back(pr.oracle_points()[r.start]);
+      sc.robot_ends.push_back(r.open() || r.closed() ? std::nullopt : std::optional<geometry::Point>(pr.oracle_points()[r.end]));
+    }
+    sc.legend.push_back(fmt::format("longest time = {:.3f} s", s.max_time()));
+  }
   sc.legend = {fmt::format("L = {:.3f}", s.max_length()), fmt::format("CE = {:.3f}", s.total_length()),
                fmt::format("CQ = {:.3f}", s.cq())};
   return sc;

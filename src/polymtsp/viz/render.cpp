@@ -200,6 +200,44 @@ void depot_symbol(cairo_t* cr, Point q, double unit) {
   cairo_stroke(cr);
 }
 
+// A robot's start: a triangle pointing up, filled with `rgb`, black outline.
+void start_symbol(cairo_t* cr, Point q, double unit, const double rgb[3]) {
+  const double s = 6 * unit;
+  cairo_move_to(cr, q.x, q.y - s);
+  cairo_line_to(cr, q.x + s, q.y + 0.75 * s);
+  cairo_line_to(cr, q.x - s, q.y + 0.75 * s);
+  cairo_close_path(cr);
+  cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+  cairo_fill_preserve(cr);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, 1.2 * unit);
+  cairo_stroke(cr);
+}
+
+// A robot's fixed end: a diamond filled with `rgb`, black outline.
+void end_symbol(cairo_t* cr, Point q, double unit, const double rgb[3]) {
+  const double s = 5.5 * unit;
+  cairo_move_to(cr, q.x, q.y - s);
+  cairo_line_to(cr, q.x + s, q.y);
+  cairo_line_to(cr, q.x, q.y + s);
+  cairo_line_to(cr, q.x - s, q.y);
+  cairo_close_path(cr);
+  cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+  cairo_fill_preserve(cr);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, 1.2 * unit);
+  cairo_stroke(cr);
+}
+
+void draw_robot_ends(cairo_t* cr, const Scene& sc, const Layout& f, double unit) {
+  for (size_t t = 0; t < sc.robot_starts.size(); ++t) {
+    double rgb[3];
+    robot_colour(static_cast<int>(t), rgb[0], rgb[1], rgb[2]);
+    if (t < sc.robot_ends.size() && sc.robot_ends[t]) end_symbol(cr, f.to_px(*sc.robot_ends[t]), unit, rgb);
+    start_symbol(cr, f.to_px(sc.robot_starts[t]), unit, rgb);
+  }
+}
+
 // Visit order 1, 2, ... of each tour's goals, in the tour's colour, up and right of the goal.
 void draw_labels(cairo_t* cr, const Scene& sc, const Layout& f, double unit) {
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
@@ -236,6 +274,7 @@ void draw_map(cairo_t* cr, const Scene& sc, const Layout& f, double unit) {
     cairo_fill(cr);
   }
   if (sc.depot) depot_symbol(cr, f.to_px(*sc.depot), unit);
+  draw_robot_ends(cr, sc, f, unit);
   if (sc.labels) draw_labels(cr, sc, f, unit);
 }
 
@@ -267,7 +306,16 @@ void draw_legend(cairo_t* cr, const Scene& sc, const Layout& f, double unit) {
   }
   if (sc.depot) {
     depot_symbol(cr, {lx + 9 * unit, ly - 6 * unit}, unit);
-    text(lx + 24 * unit, "depot (start and end)");
+    text(lx + 24 * unit, sc.robot_starts.empty() ? "depot (start and end)" : "depot");
+    ly += 18 * unit;
+  }
+  if (!sc.robot_starts.empty()) {
+    const double grey[3] = {0.6, 0.6, 0.6};
+    start_symbol(cr, {lx + 9 * unit, ly - 5 * unit}, unit, grey);
+    text(lx + 24 * unit, "robot start");
+    ly += 18 * unit;
+    end_symbol(cr, {lx + 9 * unit, ly - 5 * unit}, unit, grey);
+    text(lx + 24 * unit, "robot end (fixed)");
     ly += 18 * unit;
   }
   cairo_set_source_rgb(cr, 0, 0, 0);
@@ -317,6 +365,9 @@ Layout picture_layout(const Scene& sc, int width_px) {
   }
   for (const Point& p : sc.cities) grow(p);
   if (sc.depot) grow(*sc.depot);
+  for (const Point& p : sc.robot_starts) grow(p);
+  for (const auto& e : sc.robot_ends)
+    if (e) grow(*e);
   for (const auto& t : sc.tours)
     for (const Point& p : t) grow(p);
   if (!std::isfinite(x0)) {
@@ -332,7 +383,8 @@ Layout picture_layout(const Scene& sc, int width_px) {
   f.px_per_unit = draw_w / w;
   f.x0 = x0;
   f.y0 = y0;
-  const size_t rows = 6 + sc.tour_labels.size() + sc.legend.size() + (sc.depot ? 1 : 0);  // + title, scale bar
+  const size_t rows = 6 + sc.tour_labels.size() + sc.legend.size() + (sc.depot ? 1 : 0) +
+                      (sc.robot_starts.empty() ? 0 : 2);  // + title, scale bar
   f.height_px = std::max(h * f.px_per_unit + 2 * f.margin, 24.0 * rows * width_px / 1000.0);
   // The bar fits the legend column and is at most a quarter of the drawing's width.
   const double wpu = sc.world_per_unit > 0 ? sc.world_per_unit : (sc.domain ? sc.domain->scale() : 1.0);

@@ -32,6 +32,11 @@ struct Scene {
   /// to each goal when `labels` is set.
   std::vector<std::vector<geometry::Point>> tour_goals;
   bool labels = false;
+  /// Optional, parallel to tours (issue 14): each robot's start (a triangle) and fixed end (a
+  /// diamond; none: a closed tour or an open route) in its colour, map units. Empty: every robot
+  /// starts and ends at the depot.
+  std::vector<geometry::Point> robot_starts;
+  std::vector<std::optional<geometry::Point>> robot_ends;
   int arrows_per_tour = 3;  ///< direction arrows along each tour, evenly spaced by length (0..100)
   /// World units per map unit for the scale bar; 0: the domain's scale (1 without a domain).
   double world_per_unit = 0;
