@@ -123,6 +123,14 @@ void add_plan(viz::Scene& sc, const problem::PlanFile& plan, const std::vector<P
         fmt::format("robot {}: {:.2f} ({} cities)", i + 1, plan.tours[i].length, plan.tours[i].cities.size()));
   }
   sc.legend.push_back(fmt::format("{}: L = {:.3f}", plan.solver, plan.max_length));
+  if (plan.format_version >= 3) {  // a fleet: each robot's start and fixed end (docs/FLEET.md)
+    for (const problem::PlanTour& t : plan.tours) {
+      sc.robot_starts.push_back(t.start - origin);
+      const bool fixed = t.end && !geometry::same_coordinates(*t.end, t.start);
+      sc.robot_ends.push_back(fixed ? std::optional<Point>(*t.end - origin) : std::nullopt);
+    }
+    sc.legend.push_back(fmt::format("longest time = {:.3f} s{}", plan.max_time, plan.feasible ? "" : " (infeasible)"));
+  }
 }
 
 int cmd_render(const std::string& path, const std::string& svg, const std::string& png, const std::string& plan_path, int width,

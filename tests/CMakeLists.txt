@@ -17,6 +17,7 @@ gtest_discover_tests(polymtsp_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_test(NAME cli_bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_inputs.sh $<TARGET_FILE:polymtsp> ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs)
 
+add_test(NAME cli_fleet COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fleet_cli.sh $<TARGET_FILE:polymtsp> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_outputs.sh $<TARGET_FILE:polymtsp> ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/three_cities.txt)
 add_test(NAME cli_solve_deterministic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_determinism.sh $<TARGET_FILE:polymtsp> ${PROJECT_SOURCE_DIR}/data/warehouse.txt)
 add_test(NAME cli_bench_small_suite COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_bench_small.sh $<TARGET_FILE:polymtsp> ${PROJECT_SOURCE_DIR}/suites/small.json)
