@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "polymtsp/paths/oracle.hpp"
+#include "polymtsp/solvers/robot_spec.hpp"
 
 namespace polymtsp::solvers {
 
@@ -40,6 +41,14 @@ struct SolveResult {
   double start_objective = 0;  ///< GENIUS: longest tour of the constructed start (map units)
 };
 
+/// The fleet of a run as the solvers' own entry points take it (issue 14; robot_spec.hpp):
+/// goals are oracle ids 1..goals (-1: every city but the depot); fleet: one RobotSpec per robot
+/// (null: uniform_fleet(k), today's fleet).
+struct FleetInput {
+  int goals = -1;
+  const std::vector<RobotSpec>* fleet = nullptr;
+};
+
 /// The one check of a robot count k against a problem with n cities to visit (the depot
 /// excluded): n >= 1 and 1 <= k <= n (every robot visits at least one city). Throws InputError;
 /// `field` names k in the message: library callers "robots", the CLI its flag "--robots", a
@@ -48,10 +57,26 @@ struct SolveResult {
 void check_robots(int k, int n, std::string_view field = "robots");
 
 /// Fallback tours when the time limit expires before a solver has any complete result (SOM before
-/// its first epoch ends, GENIUS before its neighbour lists exist): the cities by angle around the
-/// depot (oracle city 0), cut into k sectors of equal city count, each visited in Hilbert-curve
-/// order (short steps, so also cheap to draw). O(n log n), deterministic; a
-/// valid plan, not an optimised one (the status says time_limit). Requires 1 <= k <= n (check_robots).
+/// its first epoch ends, GENIUS before its neighbour lists exist): the goals 1..goals by angle
+/// around the depot (oracle city 0), cut into k sectors of equal goal count, each visited in
+/// Hilbert-curve order (short steps, so also cheap to draw). Sector i goes to the i-th robot in
+/// the order of the angle of its start around the depot (stable: robots at the depot keep their
+/// order, so the uniform fleet gets sector r as before fleets existed). O(n log n), deterministic;
+/// a valid plan, not an optimised one (the status says time_limit; length limits are not looked
+/// at). Requires 1 <= k <= goals (check_robots), k = fleet.size().
+std::vector<std::vector<int>> sweep_tours(const paths::Oracle& oracle, int goals, const std::vector<RobotSpec>& fleet);
+/// sweep_tours for the uniform fleet of k robots and every city but the depot as a goal.
 std::vector<std::vector<int>> sweep_tours(const paths::Oracle& oracle, int k);
+
+/// Greedy repair of length limits (issue 14), for solvers without a limit in their objective
+/// (SOM): while some route is longer than its max_length, the goal of the most over-limit route
+/// (relative excess) whose plain removal shortens it most moves to its cheapest plain insertion
+/// in another route that stays within its own limit (the move with the smallest resulting route
+/// time of the receiver wins; ties by route index). Stops when every route is within its limit or
+/// no such move exists (the plan then stays infeasible and is returned as it is). A no-op
+/// without limits. Deterministic; O(n^2) per moved goal. tours[r]: goal ids of robot r; scale:
+/// world units per map unit (max_length is in world units, the oracle in map units).
+void repair_length_limits(const paths::Oracle& oracle, double scale, const std::vector<RobotSpec>& fleet,
+                          std::vector<std::vector<int>>& tours);
 
 }  // namespace polymtsp::solvers

@@ -35,9 +35,17 @@ Geni::Geni(const DistanceMatrix& d, int p, const StopCondition* stop) : d_(&d), 
   }
 }
 
-TourIndex::TourIndex(const DistanceMatrix& d, const Tour& tour, int p) : tour_(tour), pos_(d.size(), -1) {
+namespace {
+// Positions of the members of `tour` (-1 for non-members) over a matrix of `size` nodes.
+std::vector<int> positions_of(const Tour& tour, int size) {
+  std::vector<int> pos(size, -1);
+  for (int i = 0; i < static_cast<int>(tour.size()); ++i) pos[tour[i]] = i;
+  return pos;
+}
+}  // namespace
+
+TourIndex::TourIndex(const DistanceMatrix& d, const Tour& tour, int p) : tour_(tour), pos_(positions_of(tour, d.size())) {
   const int t = static_cast<int>(tour.size());
-  for (int i = 0; i < t; ++i) pos_[tour[i]] = i;
   near_.resize(t);
   std::vector<int> others;
   const int keep = std::min(clamp_neighbourhood(p, d.size()) + 1, t - 1);
@@ -51,6 +59,29 @@ TourIndex::TourIndex(const DistanceMatrix& d, const Tour& tour, int p) : tour_(t
     others.resize(std::max(keep, 0));
     std::sort(others.begin(), others.end(), closer);
     near_[i] = others;
+  }
+}
+
+TourIndex::TourIndex(const Geni& geni, const Tour& tour) {
+  const DistanceMatrix& d = geni.distances();
+  const int t = static_cast<int>(tour.size());
+  const int keep = std::min(geni.p() + 1, t - 1);
+  // The scan costs t^2 steps, the walk about keep * n (members spread over the n cities).
+  if (static_cast<long long>(t) * t <= 4LL * std::max(keep, 1) * d.size()) {
+    *this = TourIndex(d, tour, geni.p());
+    return;
+  }
+  tour_ = tour;
+  pos_ = positions_of(tour, d.size());
+  near_.resize(t);
+  for (int i = 0; i < t; ++i) {
+    auto& out = near_[i];
+    out.reserve(std::max(keep, 0));
+    // The global list is ordered by (distance, id) like the scan's `closer` (stable sort of ids).
+    for (int y : geni.neighbours(tour[i])) {
+      if (static_cast<int>(out.size()) >= keep) break;
+      if (pos_[y] >= 0) out.push_back(y);
+    }
   }
 }
 
@@ -165,9 +196,9 @@ Tour removed_tour(const Tour& tour, const std::vector<int>& pos, const Best& bes
 
 }  // namespace
 
-double Geni::insert(const Tour& tour, int v, Tour* out) const { return insert(TourIndex(*d_, tour, p_), v, out); }
+double Geni::insert(const Tour& tour, int v, Tour* out) const { return insert(TourIndex(*this, tour), v, out); }
 
-double Geni::remove(const Tour& tour, int at, Tour* out) const { return remove(TourIndex(*d_, tour, p_), at, out); }
+double Geni::remove(const Tour& tour, int at, Tour* out) const { return remove(TourIndex(*this, tour), at, out); }
 
 double Geni::insert(const TourIndex& ix, int v, Tour* out) const {
   const DistanceMatrix& d = *d_;
@@ -317,16 +348,16 @@ double Geni::unstring_string(Tour& tour, const StopCondition* stop) const {
   for (bool improved = true; improved;) {
     improved = false;
     const Tour order = tour;
-    auto ix = std::make_unique<TourIndex>(*d_, tour, p_);
+    auto ix = std::make_unique<TourIndex>(*this, tour);
     for (int x : order) {
       if (stop && stop->expired()) return len;
       const int at = ix->pos(x);
       const double dr = remove(*ix, at, &removed);
-      const double di = insert(TourIndex(*d_, removed, p_), x, &reinserted);
+      const double di = insert(TourIndex(*this, removed), x, &reinserted);
       if (dr + di < -eps * std::max(1.0, len)) {
         tour.swap(reinserted);
         len = tour_length(*d_, tour);
-        ix = std::make_unique<TourIndex>(*d_, tour, p_);
+        ix = std::make_unique<TourIndex>(*this, tour);
         improved = true;
       }
     }

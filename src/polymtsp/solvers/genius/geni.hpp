@@ -31,9 +31,16 @@ int clamp_neighbourhood(int p, int n);
 
 /// A tour with its positions and, for every member, its p + 1 nearest other members (so a list
 /// with one member excluded still holds p; p clamped as in Geni). Build once per tour version: O(t^2).
+class Geni;
+
 class TourIndex {
  public:
   TourIndex(const DistanceMatrix& d, const Tour& tour, int p);
+  /// The same index (identical lists: order by distance, ties by city id), built from GENI's
+  /// global neighbour lists when that is cheaper than the O(t^2) scan: walking each member's list
+  /// until p + 1 members are found costs about (p + 1) n / t steps per member for spread tours.
+  /// Keeps single GENI steps short at n = 1000-6000, so a time limit is polled often enough.
+  TourIndex(const Geni& geni, const Tour& tour);
   const Tour& tour() const { return tour_; }
   int pos(int city) const { return pos_[city]; }  ///< -1 if not in the tour
   const std::vector<int>& near(int city) const { return near_[pos_[city]]; }
@@ -72,6 +79,8 @@ class Geni {
 
   const DistanceMatrix& distances() const { return *d_; }
   int p() const { return p_; }
+  /// All other cities by increasing distance (ties by id) from `city`.
+  const std::vector<int>& neighbours(int city) const { return neighbours_[city]; }
 
  private:
   // The p members of the tour nearest to the non-member x, from the global neighbour lists.

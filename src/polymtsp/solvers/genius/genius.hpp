@@ -2,6 +2,7 @@
 // GENIUS for the min-max MTSP (paper §4.1): k tours built by GENI, a tabu search moving cities
 // between tours (removal by unstringing, insertion by GENI), finished by US post-optimisation.
 #include "polymtsp/paths/oracle.hpp"
+#include "polymtsp/solvers/robot_spec.hpp"
 #include "polymtsp/solvers/solver.hpp"
 
 namespace polymtsp::solvers::genius {
@@ -18,6 +19,10 @@ struct GeniusParams {
 inline GeniusParams genius_fast() { return {5, 5, 10, 7, 27, 1000000}; }
 inline GeniusParams genius_quality() { return {14, 5, 100, 7, 27, 1000000}; }
 
+/// Matrix nodes GENIUS uses for a fleet: the oracle's cities plus one dummy per robot whose route
+/// is not closed (genius.cpp RouteModel); fleet null: the uniform fleet, no dummy.
+int matrix_nodes(int cities, const std::vector<RobotSpec>* fleet);
+
 /// Memory GENIUS needs for m oracle cities, in MB: the dense distance matrix (8 bytes per pair)
 /// and GENI's neighbour lists (4 bytes per pair); quadratic, 1.1e5 MB for 10^5 cities. solve()
 /// refuses (InputError naming the figure) when it exceeds problem::memory_limit_mb().
@@ -27,15 +32,20 @@ double memory_mb(int cities);
 /// solve() calls it first, and a hybrid before its first stage so the refusal comes up front.
 void check_memory(int cities);
 
-/// Solves with oracle city 0 as the depot; k >= 1 tours. Throws InputError for bad parameters,
-/// k < 1 or k > number of cities (check_robots). Deterministic per seed. With `start` (k tours of oracle city
-/// ids, depot excluded, every city once) the tabu search starts from those tours after US on
-/// each of them, instead of the GENI construction (hybrid solvers, e.g. SOM then GENIUS).
-/// `stop` is polled while the matrix and lists are built, per construction insertion, per tabu
-/// iteration and per US step; expiring before the lists exist gives `start` or else
-/// solvers::sweep_tours, during
-/// the construction the remaining cities by cheapest plain insertion into the shortest tour.
+/// Solves the min-max problem over route times (length / speed) with k >= 1 routes, each from
+/// its robot's start through its goals to its end (closed, open or fixed; genius.cpp RouteModel).
+/// A route over its max_length is not excluded but penalised: its cost is (length + 100 x excess)
+/// / speed, so the best plan found is returned even when none is feasible. Throws InputError for
+/// bad parameters, k < 1 or k > number of goals (check_robots), a fleet of another size. `scale`:
+/// world units per map unit (max_length is in world units, the oracle in map units).
+/// Deterministic per seed. With `start` (k goal lists, anchors excluded, every goal once) the
+/// tabu search starts from those routes after US on each of them, instead of the GENI
+/// construction (hybrid solvers, e.g. SOM then GENIUS).
+/// `stop` is a hard budget (issue 15): polled per matrix row, per neighbour list, per construction
+/// insertion, per tabu iteration and per candidate city within it, and per US step. Expiring
+/// before the lists exist gives `start` or else solvers::sweep_tours; during the construction
+/// the remaining goals go in by cheapest plain insertion; later, the best solution so far.
 SolveResult solve(const paths::Oracle& oracle, int k, const GeniusParams& params, const StopCondition& stop, uint64_t seed,
-                  const std::vector<std::vector<int>>* start = nullptr);
+                  const std::vector<std::vector<int>>* start = nullptr, const FleetInput& fleet = {}, double scale = 1);
 
 }  // namespace polymtsp::solvers::genius

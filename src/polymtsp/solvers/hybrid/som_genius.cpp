@@ -8,11 +8,14 @@ namespace polymtsp::solvers::hybrid {
 namespace {
 SolveResult solve_som_cc_genius(const SolverContext& ctx, const ParamValues& v) {
   const genius::GeniusParams gp = genius::params_from(v, genius::genius_fast());
-  genius::check_memory(ctx.oracle.city_count());  // before SOM spends its time
+  genius::check_memory(genius::matrix_nodes(ctx.oracle.city_count(), ctx.fleet));  // before SOM spends its time
   som::SomParams sp;
   sp.ring_length = som::RingLength::CityTour;
   const SolveResult first = som::solve_in_context(ctx, sp);
-  SolveResult res = genius::solve(ctx.oracle, ctx.robots, gp, ctx.stop, ctx.seed, &first.tours);
+  // The fleet goes to both stages; the hard time limit (issue 15) is the run's one StopCondition,
+  // shared by SOM and GENIUS, so the hybrid as a whole stops within it.
+  SolveResult res =
+      genius::solve(ctx.oracle, ctx.robots, gp, ctx.stop, ctx.seed, &first.tours, {ctx.goals, ctx.fleet}, ctx.scale);
   res.iterations += first.iterations;
   return res;
 }

@@ -36,10 +36,20 @@ void check_params(const SomParams& p, int k, int n) {
   if (!(p.init_radius >= 0 && p.init_radius < 1)) bad("init_radius", p.init_radius, "[0, 1)");
 }
 
+// The fleet (issue 14) in the network: ring r is anchored at its robot's start, as the paper's
+// rings are at the depot (§4.2: each epoch, the ring's node nearest to the depot wins it and is
+// adapted towards it). A closed route keeps that ring. A route that is not closed is a chain of
+// the same m nodes: node 0 is its start anchor (it wins the start every epoch), node m-1 wins the
+// fixed end every epoch (a second anchored node) or, for an open route, is a free end that no
+// anchor pulls back; neighbourhoods (eq. 7) and ring lengths do not wrap from m-1 to 0.
+// Winner selection (eq. 6) weighs rings by route TIME, ring length / speed (speeds of 1: the
+// paper's lengths, bit for bit).
 class Network {
  public:
-  Network(const Oracle& o, int k, double scale, double diagonal, const SomParams& p, uint64_t seed)
-      : o_(o), P_(p), k_(k), n_(o.city_count() - 1), scale_(scale), rng_(seed) {
+  Network(const Oracle& o, const std::vector<RobotSpec>& fleet, int goals, double scale, double diagonal, const SomParams& p,
+          uint64_t seed)
+      : o_(o), P_(p), fleet_(fleet), k_(static_cast<int>(fleet.size())), n_(goals), scale_(scale), rng_(seed) {
+    const int k = k_;
     m_ = std::max(3, static_cast<int>(std::ceil(p.nodes_per_city * n_ / k)));
     nodes_.resize(static_cast<size_t>(k_) * m_);
     node_city_.assign(nodes_.size(), -1);
@@ -49,13 +59,14 @@ class Network {
     ring_len_.assign(k_, 0.0);
     factor_.assign(k_, 1.0);
     edge_len_.assign(nodes_.size(), 0.0);
-    // §4.2: rings start as small circles around the depot, each with its own random phase.
-    // A node that would fall outside W is pulled towards the depot until it is inside.
-    const geometry::Point d = o.city(0);
-    const Node depot_node = o.make_node(d);
+    // §4.2: rings start as small circles around the depot (here: their robot's start), each with
+    // its own random phase. A node that would fall outside W is pulled towards the start until it
+    // is inside.
     const double r0 = p.init_radius * diagonal;
     std::uniform_real_distribution<double> U(0.0, 1.0);
     for (int r = 0; r < k_; ++r) {
+      const geometry::Point d = o.city(fleet_[r].start);
+      const Node depot_node = o.make_node(d);
       const double phase = 2 * std::numbers::pi * U(rng_);
       for (int j = 0; j < m_; ++j) {
         const double th = phase + 2 * std::numbers::pi * j / m_;
@@ -84,23 +95,7 @@ class Network {
     ++epoch_;
     double error = 0;
     refresh_all();  // both schedules start an epoch from fresh lengths
-    // Depot: every ring's winner is adapted towards the depot and inhibited.
-    for (int r = 0; r < k_; ++r) {
-      int best = -1;
-      double bd = INFINITY;
-      for (int j = 0; j < m_; ++j) {
-        const double dd = o_.node_city(nodes_[idx(r, j)], 0);
-        if (dd < bd) {
-          bd = dd;
-          best = j;
-        }
-      }
-      error = std::max(error, bd * scale_);
-      associate(static_cast<int>(idx(r, best)), 0, r);
-      const int moved = adapt(r, best, 0);
-      stamp_[idx(r, best)] = epoch_;
-      if (P_.refresh == RingRefresh::PerPresentation) refresh_after(r, best, moved);
-    }
+    for (int r = 0; r < k_; ++r) error = std::max(error, present_anchors(r));
     // The other cities in a fresh random permutation (Fisher–Yates on mt19937_64: portable).
     perm_.resize(n_);
     for (int i = 0; i < n_; ++i) perm_[i] = i + 1;
@@ -129,30 +124,71 @@ class Network {
     return out;
   }
 
-  // Final tours: cities ordered by their winners along each ring, starting after the depot's
-  // winner. After a complete epoch every city has a distinct winner from that epoch.
+  // Final tours: goals ordered by their winners along each ring, starting after the start's
+  // winner (a chain: from node 0). After a complete epoch every goal has a distinct winner from
+  // that epoch.
   std::vector<std::vector<int>> tours() const {
     std::vector<std::vector<int>> out(k_);
     for (int r = 0; r < k_; ++r) {
-      const int start = depot_node_[r] >= 0 ? depot_node_[r] % m_ : 0;
+      const int start = chain(r) ? m_ - 1 : depot_node_[r] >= 0 ? depot_node_[r] % m_ : 0;
       for (int s = 1; s <= m_; ++s) {
         const int c = node_city_[idx(r, (start + s) % m_)];
-        if (c > 0) out[r].push_back(c);
+        if (is_goal(c)) out[r].push_back(c);
       }
     }
     return out;
   }
 
  private:
+  bool chain(int r) const { return !fleet_[r].closed(); }
+  bool is_goal(int c) const { return c >= 1 && c <= n_; }
+
+  // The anchors of ring r at the start of an epoch: each wins its node, which is adapted towards
+  // it and inhibited for the epoch. Closed ring: the node nearest to the start (the paper's depot
+  // rule); chain: node 0 for the start and node m-1 for a fixed end. Returns the largest
+  // anchor-node distance (world units) for the epoch error.
+  double present_anchors(int r) {
+    const RobotSpec& rs = fleet_[r];
+    if (!chain(r)) {
+      int best = -1;
+      double bd = INFINITY;
+      for (int j = 0; j < m_; ++j) {
+        const double dd = o_.node_city(nodes_[idx(r, j)], rs.start);
+        if (dd < bd) {
+          bd = dd;
+          best = j;
+        }
+      }
+      associate(static_cast<int>(idx(r, best)), rs.start, r);
+      pull_anchor(r, best, rs.start);
+      return bd * scale_;
+    }
+    double err = o_.node_city(nodes_[idx(r, 0)], rs.start) * scale_;
+    pull_anchor(r, 0, rs.start);
+    if (!rs.open()) {
+      err = std::max(err, o_.node_city(nodes_[idx(r, m_ - 1)], rs.end) * scale_);
+      pull_anchor(r, m_ - 1, rs.end);
+    }
+    return err;
+  }
+
+  // Adapts node j of ring r and its neighbourhood towards anchor city c and inhibits node j.
+  void pull_anchor(int r, int j, int c) {
+    const int moved = adapt(r, j, c);
+    stamp_[idx(r, j)] = epoch_;
+    if (P_.refresh == RingRefresh::PerPresentation) refresh_after(r, j, moved);
+  }
+
   // Eq. (6): argmin over non-inhibited nodes of |c, v| (1 + (l_v - l_avg) / l_avg) = |c, v| l_v / l_avg.
   // Ties by (distance, node index), so rings of zero length still pick their nearest node.
   // |c, v| is the path length in W, never below the Euclidean distance, so candidates whose
   // Euclidean key cannot beat the best exact key are skipped: the result equals a full scan.
   std::pair<int, double> select_winner(int c) {
+    // Route times l / speed in place of the paper's lengths (speed 1: exactly the lengths).
     double lavg = 0;
-    for (double l : ring_len_) lavg += l;
+    for (int r = 0; r < k_; ++r) lavg += ring_len_[r] / fleet_[r].speed;
     lavg /= k_;
-    for (int r = 0; r < k_; ++r) factor_[r] = lavg > 0 ? ring_len_[r] / lavg : 1.0;
+    for (int r = 0; r < k_; ++r) factor_[r] = lavg > 0 ? ring_len_[r] / fleet_[r].speed / lavg : 1.0;
     const geometry::Point pc = o_.city(c);
     struct Key {
       double score, dist;
@@ -229,6 +265,12 @@ class Network {
         nodes_[idx(r, j)] = o_.move_toward_city(nodes_[idx(r, j)], c, t);
         continue;
       }
+      if (chain(r)) {
+        // Chain neighbours j + d and j - d that exist (no wrap).
+        if (j + d < m_) nodes_[idx(r, j + d)] = o_.move_toward_city(nodes_[idx(r, j + d)], c, t);
+        if (j - d >= 0) nodes_[idx(r, j - d)] = o_.move_toward_city(nodes_[idx(r, j - d)], c, t);
+        continue;
+      }
       // Ring neighbours j + d and j - d (d < m: one wrap at most, no division).
       const int a = j + d >= m_ ? j + d - m_ : j + d, b = j - d < 0 ? j - d + m_ : j - d;
       nodes_[idx(r, a)] = o_.move_toward_city(nodes_[idx(r, a)], c, t);
@@ -238,15 +280,15 @@ class Network {
   }
 
   // §5 (SOM-cc): a node keeps its city until it wins another one; a city keeps its node until
-  // another node wins it. The depot has one winner per ring.
+  // another node wins it. A closed ring's start (the paper's depot) has one winner per ring.
   void associate(int g, int c, int r) {
     const int old = node_city_[g];
-    if (old > 0 && old != c) city_node_[old] = -1;
-    if (old == 0) {
+    if (is_goal(old) && old != c) city_node_[old] = -1;
+    if (old >= 0 && !is_goal(old)) {
       for (int q = 0; q < k_; ++q)
         if (depot_node_[q] == g) depot_node_[q] = -1;
     }
-    if (c > 0) {
+    if (is_goal(c)) {
       const int prev = city_node_[c];
       if (prev >= 0 && prev != g) node_city_[prev] = -1;
       city_node_[c] = g;
@@ -270,7 +312,7 @@ class Network {
       const int span = std::min(m_, 2 * moved + 2);
       for (int s = 0; s < span; ++s) {
         const int e = ((j - moved - 1 + s) % m_ + m_) % m_;  // edge e joins nodes e and e+1
-        edge_len_[idx(r, e)] = o_.node_node(nodes_[idx(r, e)], nodes_[idx(r, (e + 1) % m_)]);
+        edge_len_[idx(r, e)] = edge_length(r, e);
       }
       double len = 0;
       for (int e = 0; e < m_; ++e) len += edge_len_[idx(r, e)];
@@ -280,13 +322,36 @@ class Network {
     }
   }
 
+  // Node-node length of ring edge (e, e+1); a chain has no edge (m-1, 0).
+  double edge_length(int r, int e) const {
+    if (chain(r) && e == m_ - 1) return 0.0;
+    return o_.node_node(nodes_[idx(r, e)], nodes_[idx(r, (e + 1) % m_)]);
+  }
+
+  // SOM-cc length of a chain: start, its goals in node order, then the fixed end (if any).
+  double chain_route_length(int r) const {
+    const RobotSpec& rs = fleet_[r];
+    double len = 0;
+    int prev = rs.start;
+    for (int j = 0; j < m_; ++j) {
+      const int c = node_city_[idx(r, j)];
+      if (!is_goal(c)) continue;
+      len += o_.city_distance(prev, c);
+      prev = c;
+    }
+    if (!rs.open()) len += o_.city_distance(prev, rs.end);
+    return len;
+  }
+
   void refresh(int r) {
     double len = 0;
     if (P_.ring_length == RingLength::NodeNode) {
       for (int j = 0; j < m_; ++j) {
-        edge_len_[idx(r, j)] = o_.node_node(nodes_[idx(r, j)], nodes_[idx(r, (j + 1) % m_)]);
+        edge_len_[idx(r, j)] = edge_length(r, j);
         len += edge_len_[idx(r, j)];
       }
+    } else if (chain(r)) {
+      len = chain_route_length(r);
     } else {
       int first = -1, prev = -1;
       for (int j = 0; j < m_; ++j) {
@@ -305,6 +370,7 @@ class Network {
 
   const Oracle& o_;
   const SomParams& P_;
+  const std::vector<RobotSpec>& fleet_;
   int k_, n_, m_ = 0;
   double scale_;
   std::mt19937_64 rng_;
@@ -326,9 +392,12 @@ class Network {
 }  // namespace
 
 SolveResult solve(const Oracle& oracle, int k, double scale, double map_diagonal, const SomParams& params,
-                  const StopCondition& stop, uint64_t seed, const EpochObserver& observer) {
-  check_params(params, k, oracle.city_count() - 1);
-  Network net(oracle, k, scale, map_diagonal, params, seed);
+                  const StopCondition& stop, uint64_t seed, const EpochObserver& observer, const FleetInput& fleet_in) {
+  const int goals = fleet_in.goals >= 0 ? fleet_in.goals : oracle.city_count() - 1;
+  check_params(params, k, goals);
+  const std::vector<RobotSpec> fleet = fleet_in.fleet ? *fleet_in.fleet : uniform_fleet(k);
+  if (static_cast<int>(fleet.size()) != k) throw InputError(fmt::format("fleet has {} robots for k = {}", fleet.size(), k));
+  Network net(oracle, fleet, goals, scale, map_diagonal, params, seed);
   SolveResult res;
   res.status = SolveStatus::IterationLimit;
   std::vector<std::vector<int>> last_tours;
@@ -338,7 +407,12 @@ SolveResult solve(const Oracle& oracle, int k, double scale, double map_diagonal
       // Interrupted inside epoch e: the last complete epoch's tours are the result; without one,
       // the sweep (every city is in a tour only after a complete epoch).
       res.status = SolveStatus::TimeLimit;
-      res.tours = e > 1 ? std::move(last_tours) : sweep_tours(oracle, k);
+      if (e > 1) {
+        res.tours = std::move(last_tours);
+        repair_length_limits(oracle, scale, fleet, res.tours);
+      } else {
+        res.tours = sweep_tours(oracle, goals, fleet);
+      }
       return res;
     }
     const double err = *epoch_error;
@@ -357,6 +431,8 @@ SolveResult solve(const Oracle& oracle, int k, double scale, double map_diagonal
     }
   }
   res.tours = std::move(last_tours);
+  // Length limits: the learning knows none; the final tours are repaired (solver.hpp).
+  repair_length_limits(oracle, scale, fleet, res.tours);
   return res;
 }
 

@@ -25,26 +25,32 @@ enum class RingRefresh {
 };
 
 struct SomParams {
-  RingLength ring_length = RingLength::CityTour;  ///< variant: som-cc (CityTour) or som-nm (NodeNode)
+  RingLength ring_length = RingLength::CityTour;       ///< variant: som-cc (CityTour) or som-nm (NodeNode)
   RingRefresh refresh = RingRefresh::PerPresentation;  ///< ring-length refresh schedule
-  double nodes_per_city = 2.5;   ///< m = ceil(nodes_per_city * n / k) nodes per ring (paper: 2.5), > 0
-  double mu = 0.6;               ///< learning rate mu of eq. (7), in (0, 1]
-  double alpha = 0.1;            ///< gain decreasing rate: G <- (1 - alpha) G per epoch, in (0, 1)
-  double gain_a = 0.06;          ///< G0 = gain_a + gain_b * n (paper: 0.06 + 12.41 n)
-  double gain_b = 12.41;         ///< see gain_a
-  double neighbourhood = 0.2;    ///< f(G, d) = 0 for d >= neighbourhood * m (paper: 0.2), in (0, 0.5)
-  double delta = 0.001;          ///< stop when the epoch error < delta (world units; paper: 0.001)
-  int max_epochs = 180;          ///< epoch limit (paper: 180), >= 1
-  double init_radius = 0.01;     ///< initial ring radius around the depot, fraction of the map diagonal
+  double nodes_per_city = 2.5;                         ///< m = ceil(nodes_per_city * n / k) nodes per ring (paper: 2.5), > 0
+  double mu = 0.6;                                     ///< learning rate mu of eq. (7), in (0, 1]
+  double alpha = 0.1;                                  ///< gain decreasing rate: G <- (1 - alpha) G per epoch, in (0, 1)
+  double gain_a = 0.06;                                ///< G0 = gain_a + gain_b * n (paper: 0.06 + 12.41 n)
+  double gain_b = 12.41;                               ///< see gain_a
+  double neighbourhood = 0.2;                          ///< f(G, d) = 0 for d >= neighbourhood * m (paper: 0.2), in (0, 0.5)
+  double delta = 0.001;                                ///< stop when the epoch error < delta (world units; paper: 0.001)
+  int max_epochs = 180;                                ///< epoch limit (paper: 180), >= 1
+  double init_radius = 0.01;                           ///< initial ring radius around the depot, fraction of the map diagonal
 };
 
 /// Per-epoch observer for pictures (--frames): epoch number, node positions per ring, G, error.
-using EpochObserver = std::function<void(int epoch, const std::vector<std::vector<paths::Node>>& rings, double gain, double error)>;
+using EpochObserver =
+    std::function<void(int epoch, const std::vector<std::vector<paths::Node>>& rings, double gain, double error)>;
 
-/// Runs Algorithm 1. n = oracle.city_count() - 1 cities plus the depot (oracle city 0); k >= 1.
-/// `scale` converts map units to world units for delta and the reported error.
-/// Throws InputError for k < 1, no cities, or parameters outside their limits.
+/// Runs Algorithm 1 for k >= 1 robots over the goals 1..n of `fleet` (default: every city but the
+/// depot, oracle city 0, and the uniform fleet). Each ring is anchored at its robot's start; a
+/// route that is not closed is a chain (open end: free; fixed end: a second anchor); eq. (6)
+/// weighs rings by route time (som.cpp, Network). Length limits are not part of the learning:
+/// the final tours are repaired by repair_length_limits (solver.hpp), and returned as they are if
+/// the repair finds no feasible plan. `scale` converts map units to world units for delta, the
+/// reported error and max_length. Throws InputError for k < 1, no goals, a fleet of another size,
+/// or parameters outside their limits.
 SolveResult solve(const paths::Oracle& oracle, int k, double scale, double map_diagonal, const SomParams& params,
-                  const StopCondition& stop, uint64_t seed, const EpochObserver& observer = {});
+                  const StopCondition& stop, uint64_t seed, const EpochObserver& observer = {}, const FleetInput& fleet = {});
 
 }  // namespace polymtsp::solvers::som

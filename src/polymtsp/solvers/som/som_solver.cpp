@@ -47,7 +47,8 @@ SolveResult solve_in_context(const SolverContext& ctx, const SomParams& params) 
       s.error = error;
       ctx.observer(s);
     };
-  return solve(ctx.oracle, ctx.robots, ctx.scale, ctx.diagonal, params, ctx.stop, ctx.seed, epoch_observer);
+  return solve(ctx.oracle, ctx.robots, ctx.scale, ctx.diagonal, params, ctx.stop, ctx.seed, epoch_observer,
+               {ctx.goals, ctx.fleet});
 }
 
 SolverInfo describe_som_cc() {
