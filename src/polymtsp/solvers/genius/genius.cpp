@@ -133,21 +133,26 @@ int matrix_size(const paths::Oracle& oracle, const RouteModel& model) {
 
 // The oracle's city-city distances as a dense matrix, plus the dummies' rows (RouteModel): GENI
 // and the tabu search read every pair many times. `stop` is polled per row; nullopt when it
-// expires (solve then returns its fallback). Sets model.M.
+// expires (solve then returns its fallback). The matrix grows row by row from a reservation:
+// zero-filling it at once page-faults 288 MB at n = 6000 in one step (3 s on the 2-core VM, far
+// beyond a hard time limit), row by row the same work is spread between polls. Sets model.M.
 std::optional<DistanceMatrix> dense_distances(const paths::Oracle& oracle, RouteModel& model, const StopCondition& stop) {
   const int m = oracle.city_count(), size = matrix_size(oracle, model);
-  std::vector<double> dm(static_cast<size_t>(size) * size);
+  std::vector<double> dm;
+  dm.reserve(static_cast<size_t>(size) * size);
   double longest = 0;
   for (int i = 0; i < m; ++i) {
     if (stop.expired()) return std::nullopt;
     for (int j = 0; j < m; ++j) {
       const double dij = i == j ? 0.0 : oracle.city_distance(i, j);
-      dm[static_cast<size_t>(i) * size + j] = dij;
+      dm.push_back(dij);
       longest = std::max(longest, dij);
     }
+    dm.resize(dm.size() + static_cast<size_t>(size - m), 0.0);  // dummy columns, set below
   }
   if (size == m) return DistanceMatrix(m, std::move(dm));
   model.M = 10 * longest + 1;
+  dm.resize(static_cast<size_t>(size) * size, 0.0);
   auto set = [&](int a, int b, double v) { dm[static_cast<size_t>(a) * size + b] = dm[static_cast<size_t>(b) * size + a] = v; };
   for (int z = m; z < size; ++z)
     for (int j = 0; j < size; ++j) set(z, j, j == z ? 0.0 : model.M);
