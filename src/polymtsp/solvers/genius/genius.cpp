@@ -460,6 +460,20 @@ std::vector<std::vector<int>> routes_of(const RouteModel& model, const std::vect
   return out;
 }
 
+// The largest route cost (RouteModel::cost, from the oracle's distances) of goal lists per robot.
+double plan_cost(const paths::Oracle& oracle, const RouteModel& model, const std::vector<RobotSpec>& fleet,
+                 const std::vector<std::vector<int>>& routes) {
+  double worst = 0;
+  for (size_t r = 0; r < routes.size(); ++r) {
+    const RouteModel::Route& R = model.routes[r];
+    const double len = route_length(oracle, fleet[r], routes[r]);
+    // As RouteModel::cost, with the route's own length (no dummy edge to take off).
+    const double over = len > R.limit ? len - R.limit : 0.0;
+    worst = std::max(worst, (len + kLimitPenalty * over) / R.speed);
+  }
+  return worst;
+}
+
 }  // namespace
 
 SolveResult solve(const paths::Oracle& oracle, int k, const GeniusParams& prm, const StopCondition& stop, uint64_t seed,
@@ -497,6 +511,12 @@ SolveResult solve(const paths::Oracle& oracle, int k, const GeniusParams& prm, c
   if (!post_optimise(geni, best, stop)) res.status = SolveStatus::TimeLimit;
   res.iterations = static_cast<int>(tabu.iterations());
   res.tours = routes_of(model, best.tours);
+  // A construction cut short by the limit finished by plain insertions can be worse than the
+  // sweep: the better of the two is the best solution so far.
+  if (!built && !start) {
+    std::vector<std::vector<int>> sweep = sweep_tours(oracle, n, fleet);
+    if (plan_cost(oracle, model, fleet, sweep) < plan_cost(oracle, model, fleet, res.tours)) res.tours = std::move(sweep);
+  }
   return res;
 }
 
