@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <memory>
 #include <random>
 #include <set>
@@ -204,11 +205,14 @@ Instance instance_for(int seed, Form f, paths::EuclideanOracle** out,
 // (the recomputed longest route time is >= it; a shorter one means a route skipped its anchors).
 TEST(FleetSolvers, EverySolverEveryFormVisitsEachGoalOnceAndRespectsTheOptimum) {
   std::vector<std::unique_ptr<paths::EuclideanOracle>> keep;
+  std::map<std::string, int> feasible;  // limited form: plans within the limit, per solver
+  int limited_feasible_opt = 0;
   for (Form f : kForms)
     for (int seed = 0; seed < 6; ++seed) {
       paths::EuclideanOracle* o = nullptr;
       const Instance in = instance_for(seed * 2 + 1, f, &o, keep);
       const Optimum opt = brute_force(*o, in);
+      if (f == Form::Limited) limited_feasible_opt += opt.time < kInf;
       for (const auto& s : solvers::registry()) {
         const std::string what = s.name + " " + form_name(f) + " seed " + std::to_string(seed);
         const SolverRun run = run_solver(s, *o, in, &in.fleet, 1);
@@ -216,8 +220,12 @@ TEST(FleetSolvers, EverySolverEveryFormVisitsEachGoalOnceAndRespectsTheOptimum) 
         if (run.feasible) {
           EXPECT_GE(run.time, opt.time * (1 - 1e-9)) << what;
         }
+        if (f == Form::Limited && opt.time < kInf) feasible[s.name] += run.feasible;
       }
     }
+  for (const auto& [name, count] : feasible)
+    std::printf("%s limited: feasible plan on %d of %d instances with a feasible optimum\n", name.c_str(), count,
+                limited_feasible_opt);
 }
 
 // The brute-force optimum is reached by GENIUS-quality on most instances: 20 instances per form

@@ -36,9 +36,11 @@ class StopCondition {
 struct SolveResult {
   std::vector<std::vector<int>> tours;  ///< oracle city ids per robot, depot (0) excluded
   SolveStatus status = SolveStatus::Converged;
-  int iterations = 0;          ///< SOM: learning epochs
-  double final_error = 0;      ///< SOM: last epoch's error (world units)
-  double start_objective = 0;  ///< GENIUS: longest tour of the constructed start (map units)
+  int iterations = 0;      ///< SOM: learning epochs
+  double final_error = 0;  ///< SOM: last epoch's error (world units)
+  /// GENIUS: largest route cost of the constructed start: route length / speed, map units per
+  /// speed unit, plus the length-limit penalty (genius.cpp); uniform fleet: the longest tour.
+  double start_objective = 0;
 };
 
 /// The fleet of a run as the solvers' own entry points take it (issue 14; robot_spec.hpp):
