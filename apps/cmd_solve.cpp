@@ -203,7 +203,7 @@ int cmd_solve(SolveOptions& so) {
   outs.commit();
   if (!so.quiet) {
     fmt::print(report, "{} {} k={} n={} seed={}: L = {:.4f}  CE = {:.4f}  CQ = {:.4f}  lower bound = {:.4f}\n", pr.name(),
-               so.solver, so.robots, pr.size() - 1, so.seed, p.max_length, p.total_length, p.cq, p.lower_bound);
+               so.solver, so.robots, pr.goal_count(), so.seed, p.max_length, p.total_length, p.cq, p.lower_bound);
     fmt::print(report, "  {} iterations ({}), time {:.3f} s after {:.3f} s preprocessing\n", p.iterations,
                solvers::status_name(p.status), p.time_s, pr.preprocessing_seconds());
     if (pr.fleet_is_special())

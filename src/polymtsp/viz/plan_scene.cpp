@@ -26,10 +26,10 @@ Scene plan_scene(const problem::Problem& pr, const problem::Solution& s, const s
       sc.robot_starts.push_back(pr.oracle_points()[r.start]);
       sc.robot_ends.push_back(r.open() || r.closed() ? std::nullopt : std::optional<geometry::Point>(pr.oracle_points()[r.end]));
     }
-    sc.legend.push_back(fmt::format("longest time = {:.3f} s", s.max_time()));
   }
   sc.legend = {fmt::format("L = {:.3f}", s.max_length()), fmt::format("CE = {:.3f}", s.total_length()),
                fmt::format("CQ = {:.3f}", s.cq())};
+  if (!sc.robot_starts.empty()) sc.legend.push_back(fmt::format("longest time = {:.3f} s", s.max_time()));
   return sc;
 }
 
