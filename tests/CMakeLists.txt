@@ -3,7 +3,7 @@ find_package(GTest REQUIRED)
 add_executable(polymtsp_tests
   geometry_test.cpp io_test.cpp mesh_test.cpp paths_test.cpp solvers_test.cpp sensing_test.cpp genius_test.cpp bench_test.cpp
   outputs_test.cpp coords_test.cpp limits_test.cpp clearance_test.cpp solver_contract_test.cpp waypoints_test.cpp
-  grid_test.cpp problem_test.cpp viz_test.cpp hgs_test.cpp)
+  grid_test.cpp problem_test.cpp viz_test.cpp hgs_test.cpp fleet_model_test.cpp fleet_solver_test.cpp)
 target_include_directories(polymtsp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(polymtsp_tests PRIVATE
   POLYMTSP_DATA_DIR="${POLYMTSP_DATA_DIR}" POLYMTSP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
@@ -17,6 +17,7 @@ gtest_discover_tests(polymtsp_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_test(NAME cli_bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_inputs.sh $<TARGET_FILE:polymtsp> ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs)
 
+add_test(NAME cli_fleet COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fleet_cli.sh $<TARGET_FILE:polymtsp> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_outputs.sh $<TARGET_FILE:polymtsp> ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/three_cities.txt)
 add_test(NAME cli_solve_deterministic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_determinism.sh $<TARGET_FILE:polymtsp> ${PROJECT_SOURCE_DIR}/data/warehouse.txt)
 add_test(NAME cli_bench_small_suite COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_bench_small.sh $<TARGET_FILE:polymtsp> ${PROJECT_SOURCE_DIR}/suites/small.json)
