@@ -190,14 +190,19 @@ void draw_tours(cairo_t* cr, const Scene& sc, const Layout& f, double unit) {
   }
 }
 
-void depot_symbol(cairo_t* cr, Point q, double unit) {
-  const double s = 7 * unit;
-  cairo_set_source_rgb(cr, 1, 0.85, 0);
-  cairo_rectangle(cr, q.x - s / 2, q.y - s / 2, s, s);
+// Fills the current path with the current colour and outlines it in black (the point symbols).
+void fill_with_outline(cairo_t* cr, double unit) {
   cairo_fill_preserve(cr);
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_line_width(cr, 1.2 * unit);
   cairo_stroke(cr);
+}
+
+void depot_symbol(cairo_t* cr, Point q, double unit) {
+  const double s = 7 * unit;
+  cairo_set_source_rgb(cr, 1, 0.85, 0);
+  cairo_rectangle(cr, q.x - s / 2, q.y - s / 2, s, s);
+  fill_with_outline(cr, unit);
 }
 
 // A robot's start: a triangle pointing up, filled with `rgb`, black outline.
@@ -208,10 +213,7 @@ void start_symbol(cairo_t* cr, Point q, double unit, const double rgb[3]) {
   cairo_line_to(cr, q.x - s, q.y + 0.75 * s);
   cairo_close_path(cr);
   cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
-  cairo_fill_preserve(cr);
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_set_line_width(cr, 1.2 * unit);
-  cairo_stroke(cr);
+  fill_with_outline(cr, unit);
 }
 
 // A robot's fixed end: a diamond filled with `rgb`, black outline.
@@ -223,10 +225,7 @@ void end_symbol(cairo_t* cr, Point q, double unit, const double rgb[3]) {
   cairo_line_to(cr, q.x - s, q.y);
   cairo_close_path(cr);
   cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
-  cairo_fill_preserve(cr);
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_set_line_width(cr, 1.2 * unit);
-  cairo_stroke(cr);
+  fill_with_outline(cr, unit);
 }
 
 void draw_robot_ends(cairo_t* cr, const Scene& sc, const Layout& f, double unit) {
