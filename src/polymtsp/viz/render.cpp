@@ -190,6 +190,11 @@ void draw_tours(cairo_t* cr, const Scene& sc, const Layout& f, double unit) {
   }
 }
 
+// Whether any robot of the scene ends at a fixed point (the legend lists the end symbol then).
+bool has_fixed_end(const Scene& sc) {
+  return std::any_of(sc.robot_ends.begin(), sc.robot_ends.end(), [](const auto& e) { return e.has_value(); });
+}
+
 // Fills the current path with the current colour and outlines it in black (the point symbols).
 void fill_with_outline(cairo_t* cr, double unit) {
   cairo_fill_preserve(cr);
@@ -313,9 +318,11 @@ void draw_legend(cairo_t* cr, const Scene& sc, const Layout& f, double unit) {
     start_symbol(cr, {lx + 9 * unit, ly - 5 * unit}, unit, grey);
     text(lx + 24 * unit, "robot start");
     ly += 18 * unit;
-    end_symbol(cr, {lx + 9 * unit, ly - 5 * unit}, unit, grey);
-    text(lx + 24 * unit, "robot end (fixed)");
-    ly += 18 * unit;
+    if (has_fixed_end(sc)) {
+      end_symbol(cr, {lx + 9 * unit, ly - 5 * unit}, unit, grey);
+      text(lx + 24 * unit, "robot end (fixed)");
+      ly += 18 * unit;
+    }
   }
   cairo_set_source_rgb(cr, 0, 0, 0);
   for (const std::string& s : sc.legend) {
@@ -383,7 +390,7 @@ Layout picture_layout(const Scene& sc, int width_px) {
   f.x0 = x0;
   f.y0 = y0;
   const size_t rows = 6 + sc.tour_labels.size() + sc.legend.size() + (sc.depot ? 1 : 0) +
-                      (sc.robot_starts.empty() ? 0 : 2);  // + title, scale bar
+                      (sc.robot_starts.empty() ? 0 : 1) + (has_fixed_end(sc) ? 1 : 0);  // + title, scale bar
   f.height_px = std::max(h * f.px_per_unit + 2 * f.margin, 24.0 * rows * width_px / 1000.0);
   // The bar fits the legend column and is at most a quarter of the drawing's width.
   const double wpu = sc.world_per_unit > 0 ? sc.world_per_unit : (sc.domain ? sc.domain->scale() : 1.0);
