@@ -71,8 +71,13 @@ py::object from_json(const nlohmann::json& j) { return py::module_::import("json
 // (the input's default), "center", "X,Y" or "city:I" (problem::parse_depot), an (x, y) pair
 // (map units) or an int (an input city, 0-based).
 polymtsp::ProblemOptions problem_options(std::optional<double> robot_radius, std::optional<double> scale, const py::object& depot,
-                                         int threads) {
+                                         int threads, const py::object& fleet) {
   polymtsp::ProblemOptions opt;
+  // The fleet as fleet.json states it (docs/FLEET.md): a dict, checked by the library's parser.
+  if (!fleet.is_none()) {
+    if (!py::isinstance<py::dict>(fleet)) throw polymtsp::InputError("fleet", "must be a dict like fleet.json ({\"robots\": [...]})");
+    opt.fleet = polymtsp::problem::fleet_from_json(to_json(fleet).dump(), "fleet");
+  }
   if (robot_radius && !(std::isfinite(*robot_radius) && *robot_radius >= 0))
     throw polymtsp::InputError("robot_radius", "must be a finite number >= 0, got " + std::to_string(*robot_radius));
   if (scale && !(std::isfinite(*scale) && *scale > 0))
@@ -230,43 +235,45 @@ void bind_problem(py::module_& m) {
       .def_static(
           "from_file",
           [](const std::string& path, std::optional<double> robot_radius, std::optional<double> scale, const py::object& depot,
-             std::optional<std::string> cities, int threads) {
-            const auto opt = problem_options(robot_radius, scale, depot, threads);
+             std::optional<std::string> cities, int threads, const py::object& fleet) {
+            const auto opt = problem_options(robot_radius, scale, depot, threads, fleet);
             return build_problem([&] { return polymtsp::io::load_problem(path, opt, cities); });
           },
           py::arg("path"), py::kw_only(), py::arg("robot_radius") = py::none(), py::arg("scale") = py::none(),
-          py::arg("depot") = py::none(), py::arg("cities") = py::none(), py::arg("threads") = 0,
+          py::arg("depot") = py::none(), py::arg("cities") = py::none(), py::arg("threads") = 0, py::arg("fleet") = py::none(),
           "Reads a map or instance file (any format `polymtsp solve` reads) and builds its Problem.\n\n"
           "robot_radius: world units (>= 0), default the file's ROBOT_RADIUS or 0; scale: world units per map unit\n"
           "(> 0), default the file's; depot: None, 'center', 'X,Y', 'city:I', an (x, y) pair or an input city index;\n"
-          "cities: a separate city file; threads: preprocessing threads (0 = all cores).\n"
+          "cities: a separate city file; threads: preprocessing threads (0 = all cores); fleet: a dict in the form\n"
+          "of fleet.json (docs/FLEET.md: per robot start, end 'start'|'open'|[x, y], max_length, speed, name).\n"
           "Raises ValueError with the library's message for bad input.")
       .def_static(
           "from_polygon",
           [](const py::object& border, const py::object& holes, const py::object& cities, std::optional<double> robot_radius,
-             std::optional<double> scale, const py::object& depot, int threads) {
+             std::optional<double> scale, const py::object& depot, int threads, const py::object& fleet) {
             const std::vector<Point> b = to_points(border, "border");
             std::vector<std::vector<Point>> h;
             size_t i = 0;
             for (const py::handle hole : holes) h.push_back(to_points(hole, "holes[" + std::to_string(i++) + "]"));
             const std::vector<Point> c = to_points(cities, "cities");
-            const auto opt = problem_options(robot_radius, scale, depot, threads);
+            const auto opt = problem_options(robot_radius, scale, depot, threads, fleet);
             return build_problem([&] { return polymtsp::Problem::from_polygon(b, h, c, opt); });
           },
           py::arg("border"), py::arg("holes") = py::list(), py::arg("cities") = py::list(), py::kw_only(),
           py::arg("robot_radius") = py::none(), py::arg("scale") = py::none(), py::arg("depot") = py::none(),
-          py::arg("threads") = 0,
+          py::arg("threads") = 0, py::arg("fleet") = py::none(),
           "A map in memory: border the outer ring, holes the obstacles, cities the goals, each a list of (x, y)\n"
           "pairs or an (N, 2) numpy array in map units (rings closed implicitly, any orientation). Options as\n"
           "from_file; the default depot is the center depot (paper section 6).")
       .def_static(
           "from_points",
-          [](const py::object& cities, std::optional<double> scale, const py::object& depot) {
+          [](const py::object& cities, std::optional<double> scale, const py::object& depot, const py::object& fleet) {
             const std::vector<Point> c = to_points(cities, "cities");
-            const auto opt = problem_options(std::nullopt, scale, depot, 0);
+            const auto opt = problem_options(std::nullopt, scale, depot, 0, fleet);
             return build_problem([&] { return polymtsp::Problem::from_points(c, opt); });
           },
           py::arg("cities"), py::kw_only(), py::arg("scale") = py::none(), py::arg("depot") = py::none(),
+          py::arg("fleet") = py::none(),
           "A Euclidean instance (no obstacles); the default depot is cities[0].")
       .def_property_readonly("name", &polymtsp::Problem::name, "instance name or file stem ('' in memory)")
       .def_property_readonly("scale", &polymtsp::Problem::scale, "world units per map unit")
@@ -301,6 +308,8 @@ void bind_plan(py::module_& m) {
       .def_property_readonly(
           "length", [](const polymtsp::problem::PlanTour& t) { return t.length; }, "world units")
       .def_property_readonly(
+          "time", [](const polymtsp::problem::PlanTour& t) { return t.time; }, "length / the robot's speed, seconds")
+      .def_property_readonly(
           "path", [](const polymtsp::problem::PlanTour& t) { return to_array(t.path); },
           "(N, 2) array: the closed collision-free polyline from the depot, map units")
       .def("__repr__", [](const polymtsp::problem::PlanTour& t) {
@@ -314,6 +323,13 @@ void bind_plan(py::module_& m) {
           "params", [](const PyPlan& p) { return from_json(p.plan.params); }, "every parameter value used, defaults included")
       .def_property_readonly(
           "max_length", [](const PyPlan& p) { return p.plan.max_length; }, "L: the longest tour, world units")
+      .def_property_readonly(
+          "max_time", [](const PyPlan& p) { return p.plan.max_time; },
+          "the objective: the longest route time, seconds (== max_length when every speed is 1)")
+      .def_property_readonly(
+          "feasible", [](const PyPlan& p) { return p.plan.feasible; }, "False when a route exceeds its robot's max_length")
+      .def_property_readonly(
+          "over_limit", [](const PyPlan& p) { return p.plan.over_limit; }, "which robot is over its limit, by how much ('' if feasible)")
       .def_property_readonly(
           "total_length", [](const PyPlan& p) { return p.plan.total_length; }, "CE: sum of the tour lengths, world units")
       .def_property_readonly(
@@ -355,9 +371,10 @@ PYBIND11_MODULE(_core, m) {
   });
   bind_problem(m);
   bind_plan(m);
-  m.def("plan", &py_plan, py::arg("problem"), py::arg("robots"), py::kw_only(), py::arg("solver") = "som-cc", py::arg("seed") = 1,
+  m.def("plan", &py_plan, py::arg("problem"), py::arg("robots") = 0, py::kw_only(), py::arg("solver") = "som-cc", py::arg("seed") = 1,
         py::arg("time_limit") = py::none(), py::arg("params") = py::none(),
-        "Plans closed routes for `robots` robots from the depot (polymtsp::plan). solver: a name from solvers();\n"
+        "Plans routes for `robots` robots (polymtsp::plan): closed tours from the depot, or the Problem's fleet\n"
+        "(robots 0 or its size). solver: a name from solvers();\n"
         "seed: same problem, request and seed give the same plan (without a time limit); time_limit: seconds (> 0);\n"
         "params: solver parameters by key (see solvers()), the others default. Runs without the GIL; Ctrl-C stops\n"
         "the solver and raises KeyboardInterrupt. Raises ValueError for a bad request.");

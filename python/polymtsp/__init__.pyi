@@ -21,6 +21,7 @@ class Problem:
         depot: _Depot = None,
         cities: Optional[str] = None,
         threads: int = 0,
+        fleet: Optional[dict[str, Any]] = None,
     ) -> Problem: ...
     @staticmethod
     def from_polygon(
@@ -32,9 +33,12 @@ class Problem:
         scale: Optional[float] = None,
         depot: _Depot = None,
         threads: int = 0,
+        fleet: Optional[dict[str, Any]] = None,
     ) -> Problem: ...
     @staticmethod
-    def from_points(cities: _Points, *, scale: Optional[float] = None, depot: _Depot = None) -> Problem: ...
+    def from_points(
+        cities: _Points, *, scale: Optional[float] = None, depot: _Depot = None, fleet: Optional[dict[str, Any]] = None
+    ) -> Problem: ...
     @property
     def name(self) -> str: ...
     @property
@@ -61,6 +65,9 @@ class Tour:
     def length(self) -> float:
         """World units."""
     @property
+    def time(self) -> float:
+        """length / the robot's speed, seconds."""
+    @property
     def path(self) -> np.ndarray:
         """(N, 2) float64 closed polyline from the depot, map units."""
 
@@ -75,6 +82,14 @@ class Plan:
     def params(self) -> dict[str, Any]: ...
     @property
     def max_length(self) -> float: ...
+    @property
+    def max_time(self) -> float:
+        """The objective: the longest route time, seconds (== max_length when every speed is 1)."""
+    @property
+    def feasible(self) -> bool:
+        """False when a route exceeds its robot's max_length (the plan is still complete)."""
+    @property
+    def over_limit(self) -> str: ...
     @property
     def total_length(self) -> float: ...
     @property
@@ -96,7 +111,7 @@ class Plan:
 
 def plan(
     problem: Problem,
-    robots: int,
+    robots: int = 0,
     *,
     solver: str = "som-cc",
     seed: int = 1,

@@ -43,6 +43,26 @@ def test_same_plan_as_cli(tmp_path):
     assert p.lower_bound == doc["lower_bound"] and p.status == doc["status"]
 
 
+def test_fleet_plan_equals_the_cli_fleet_plan(tmp_path):
+    fleet_file = os.path.join(SOURCE, "data", "fleet_example.json")
+    out = tmp_path / "plan.json"
+    cli("solve", WAREHOUSE, "--fleet", fleet_file, "--solver", "genius-fast", "--no-time", "--quiet", "--out", str(out))
+    with open(fleet_file) as f:
+        fleet = json.load(f)
+    pr = polymtsp.Problem.from_file(WAREHOUSE, fleet=fleet)
+    p = polymtsp.plan(pr, solver="genius-fast")
+    assert p.to_json() == out.read_text()
+    doc = json.loads(out.read_text())
+    assert p.max_time == doc["max_time"] and p.feasible == doc["feasible"] == True
+    speeds = [r["speed"] for r in fleet["robots"]]
+    for t, v, r in zip(p.tours, speeds, fleet["robots"]):
+        assert math.isclose(t.time, t.length / v, rel_tol=1e-12)
+        assert tuple(t.path[0]) == tuple(r["start"])  # each route leaves from its robot's start
+    assert p.max_time == max(t.time for t in p.tours)
+    with pytest.raises(ValueError, match=r"^fleet: robots\[0\]\.speed must be a positive finite number, got -1"):
+        polymtsp.Problem.from_file(WAREHOUSE, fleet={"robots": [{"speed": -1}]})
+
+
 def test_plan_visits_every_city_once_on_closed_paths():
     pr = polymtsp.Problem.from_file(WAREHOUSE, robot_radius=0.3)
     p = polymtsp.plan(pr, robots=3, solver="genius-fast", seed=2)
