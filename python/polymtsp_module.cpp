@@ -75,7 +75,8 @@ polymtsp::ProblemOptions problem_options(std::optional<double> robot_radius, std
   polymtsp::ProblemOptions opt;
   // The fleet as fleet.json states it (docs/FLEET.md): a dict, checked by the library's parser.
   if (!fleet.is_none()) {
-    if (!py::isinstance<py::dict>(fleet)) throw polymtsp::InputError("fleet", "must be a dict like fleet.json ({\"robots\": [...]})");
+    if (!py::isinstance<py::dict>(fleet))
+      throw polymtsp::InputError("fleet", "must be a dict like fleet.json ({\"robots\": [...]})");
     opt.fleet = polymtsp::problem::fleet_from_json(to_json(fleet).dump(), "fleet");
   }
   if (robot_radius && !(std::isfinite(*robot_radius) && *robot_radius >= 0))
@@ -273,8 +274,7 @@ void bind_problem(py::module_& m) {
             return build_problem([&] { return polymtsp::Problem::from_points(c, opt); });
           },
           py::arg("cities"), py::kw_only(), py::arg("scale") = py::none(), py::arg("depot") = py::none(),
-          py::arg("fleet") = py::none(),
-          "A Euclidean instance (no obstacles); the default depot is cities[0].")
+          py::arg("fleet") = py::none(), "A Euclidean instance (no obstacles); the default depot is cities[0].")
       .def_property_readonly("name", &polymtsp::Problem::name, "instance name or file stem ('' in memory)")
       .def_property_readonly("scale", &polymtsp::Problem::scale, "world units per map unit")
       .def_property_readonly("robot_radius", &polymtsp::Problem::robot_radius, "world units (0 without a map)")
@@ -329,7 +329,8 @@ void bind_plan(py::module_& m) {
       .def_property_readonly(
           "feasible", [](const PyPlan& p) { return p.plan.feasible; }, "False when a route exceeds its robot's max_length")
       .def_property_readonly(
-          "over_limit", [](const PyPlan& p) { return p.plan.over_limit; }, "which robot is over its limit, by how much ('' if feasible)")
+          "over_limit", [](const PyPlan& p) { return p.plan.over_limit; },
+          "which robot is over its limit, by how much ('' if feasible)")
       .def_property_readonly(
           "total_length", [](const PyPlan& p) { return p.plan.total_length; }, "CE: sum of the tour lengths, world units")
       .def_property_readonly(
@@ -371,8 +372,8 @@ PYBIND11_MODULE(_core, m) {
   });
   bind_problem(m);
   bind_plan(m);
-  m.def("plan", &py_plan, py::arg("problem"), py::arg("robots") = 0, py::kw_only(), py::arg("solver") = "som-cc", py::arg("seed") = 1,
-        py::arg("time_limit") = py::none(), py::arg("params") = py::none(),
+  m.def("plan", &py_plan, py::arg("problem"), py::arg("robots") = 0, py::kw_only(), py::arg("solver") = "som-cc",
+        py::arg("seed") = 1, py::arg("time_limit") = py::none(), py::arg("params") = py::none(),
         "Plans routes for `robots` robots (polymtsp::plan): closed tours from the depot, or the Problem's fleet\n"
         "(robots 0 or its size). solver: a name from solvers();\n"
         "seed: same problem, request and seed give the same plan (without a time limit); time_limit: seconds (> 0);\n"

@@ -3,7 +3,6 @@
 // Distances here are computed by brute force over every original edge, sharing no code with
 // src/geometry/clearance.cpp.
 #include "polymtsp/geometry/clearance.hpp"
-#include "polymtsp/io/load_problem.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,6 +13,7 @@
 
 #include "polymtsp/geometry/domain.hpp"
 #include "polymtsp/geometry/error.hpp"
+#include "polymtsp/io/load_problem.hpp"
 #include "polymtsp/io/map_file.hpp"
 #include "polymtsp/problem/problem.hpp"
 #include "polymtsp/problem/solution.hpp"

@@ -27,12 +27,12 @@ const char* format_name(FileFormat f);
 
 struct MapFile {
   FileFormat format = FileFormat::Simple;
-  std::string source;                   ///< file name used in messages
+  std::string source;  ///< file name used in messages
   /// SHA-256 (hex) of the file's bytes (read_map_file; empty for parsed text). A ROS map (also
   /// YAML text given to parse_map_text) has the hash of the YAML's bytes followed by its image
   /// file's bytes, so an edited image is another map.
   std::string sha256;
-  std::string name;                     ///< instance name where the format has one
+  std::string name;  ///< instance name where the format has one
   /// Name of the world unit: "m" for ROS maps, [INFO] UNITS=... of a map file, else "" (unnamed).
   std::string world_unit;
   double scale = 1.0;                   ///< world units per map unit

@@ -389,8 +389,8 @@ Layout picture_layout(const Scene& sc, int width_px) {
   f.px_per_unit = draw_w / w;
   f.x0 = x0;
   f.y0 = y0;
-  const size_t rows = 6 + sc.tour_labels.size() + sc.legend.size() + (sc.depot ? 1 : 0) +
-                      (sc.robot_starts.empty() ? 0 : 1) + (has_fixed_end(sc) ? 1 : 0);  // + title, scale bar
+  const size_t rows = 6 + sc.tour_labels.size() + sc.legend.size() + (sc.depot ? 1 : 0) + (sc.robot_starts.empty() ? 0 : 1) +
+                      (has_fixed_end(sc) ? 1 : 0);  // + title, scale bar
   f.height_px = std::max(h * f.px_per_unit + 2 * f.margin, 24.0 * rows * width_px / 1000.0);
   // The bar fits the legend column and is at most a quarter of the drawing's width.
   const double wpu = sc.world_per_unit > 0 ? sc.world_per_unit : (sc.domain ? sc.domain->scale() : 1.0);
