@@ -15,6 +15,7 @@
 #include "polymtsp/io/map_file.hpp"
 #include "polymtsp/plan.hpp"
 #include "polymtsp/problem/fleet.hpp"
+#include "polymtsp/viz/html_viewer.hpp"
 #include "polymtsp/viz/plan_scene.hpp"
 #include "polymtsp/viz/render.hpp"
 
@@ -134,6 +135,17 @@ viz::Scene frame_scene(const problem::Problem& pr, const PictureBase& pb, const 
   return sc;
 }
 
+// One epoch for --frames DIR/frames.json, in the input's coordinates (as plan.json's).
+viz::Frame frame_record(const problem::Problem& pr, const solvers::Snapshot& s) {
+  viz::Frame f{s.iteration, s.gain, s.error, {}};
+  for (const auto& r : *s.rings) {
+    std::vector<Point> pts;
+    for (const auto& v : r) pts.push_back(v.p + pr.origin());
+    f.rings.push_back(std::move(pts));
+  }
+  return f;
+}
+
 // plan(), with request errors naming the command line's flags instead of the request's fields.
 Plan plan_with_flags(const Problem& pr, const PlanRequest& rq) {
   try {
@@ -182,14 +194,17 @@ int cmd_solve(SolveOptions& so) {
   po.fleet = std::move(fleet);
   if (so.progress || !so.quiet) po.progress = preprocess_progress(so.progress);
   const problem::Problem pr = io::problem_from_file(std::move(file), po, so.co.cities);
+  std::vector<viz::Frame> frames;  // for DIR/frames.json, written with the pictures
   rq.observer = [&](const solvers::Snapshot& s) {
     if (so.progress)
       fmt::print(stderr, "epoch {:3d}  G = {:.4g}  error = {:.6g}  ({:.2f} s)\n", s.iteration, s.gain, s.error, s.elapsed_s);
     if (outs.enabled(frames_id) && s.rings)
       outs.write_to_directory(frames_id, fmt::format("epoch_{:03d}.png", s.iteration),
                               viz::render_picture(frame_scene(pr, pb, so.solver, s), viz::ImageFormat::Png, so.width));
+    if (outs.enabled(frames_id) && s.rings) frames.push_back(frame_record(pr, s));
   };
   const Plan p = plan_with_flags(pr, rq);
+  if (outs.enabled(frames_id)) outs.write_to_directory(frames_id, "frames.json", viz::frames_json_text(frames));
   if (!p.validation.ok() && p.feasible)
     throw std::runtime_error("solution failed validation: " + p.validation.detail);  // a bug, not bad input
   const std::string plan_text = plan_json_text(pr, p, !so.no_time);
@@ -298,7 +313,9 @@ void add_solve_commands(CLI::App& app, Commands& cmds) {
   solve->add_option("--svg", so->svg, "write the plan as SVG ('-': standard output)");
   solve->add_option("--png", so->png, "write the plan as PNG ('-': standard output)");
   solve->add_option("--waypoints", so->waypoints, "write waypoints by extension: .csv, .yaml (nav2) or .geojson");
-  solve->add_option("--frames", so->frames, "write one PNG per epoch into this directory (paper Fig. 5; SOM solvers)");
+  solve->add_option("--frames", so->frames,
+                    "write one PNG per epoch and frames.json (the rings per epoch, for view --frames) into this directory (paper "
+                    "Fig. 5; SOM solvers)");
   add_integer(solve, "--width", so->width, 100, 8000, "picture width in pixels")->default_str("1000");
   solve->add_flag("--no-time", so->no_time, "write time_s as null, so plan.json is byte-identical across runs");
   solve->add_flag("--progress", so->progress, "print preprocessing steps and every epoch on stderr");

@@ -12,7 +12,7 @@ namespace polymtsp::cli {
 namespace {
 
 struct ViewArgs {
-  std::string plan, map, out, title;
+  std::string plan, map, out, title, frames;
   bool force = false;
   CommonOptions co;
 };
@@ -44,6 +44,12 @@ viz::ViewerMap viewer_map(const ViewArgs& a, const problem::PlanFile& plan, std:
   return m;
 }
 
+// --frames: solve --frames DIR's frames.json, given as the file or as DIR.
+viz::Frames frames_of(const std::string& given) {
+  const std::string path = std::filesystem::is_directory(given) ? (std::filesystem::path(given) / "frames.json").string() : given;
+  return viz::frames_from_json(io::read_text_file(path), path);
+}
+
 int cmd_view(const ViewArgs& a) {
   io::Outputs outs;
   const int out_id = outs.add_file("--out", a.out);
@@ -59,8 +65,10 @@ int cmd_view(const ViewArgs& a) {
   std::optional<grid::GridMap> grid;
   std::optional<viz::ViewerMap> map;
   if (!a.map.empty()) map = viewer_map(a, plan, grid);
+  std::optional<viz::Frames> frames;
+  if (!a.frames.empty()) frames = frames_of(a.frames);
   const std::string title = a.title.empty() ? std::filesystem::path(a.plan).filename().string() : a.title;
-  outs.set(out_id, viz::plan_viewer_html(doc, a.plan, map ? &*map : nullptr, title));
+  outs.set(out_id, viz::plan_viewer_html(doc, a.plan, map ? &*map : nullptr, title, frames ? &*frames : nullptr));
   outs.commit();
   return 0;
 }
@@ -74,6 +82,8 @@ void add_view_commands(CLI::App& app, Commands& cmds) {
   view->add_option("--map", a->map, "the map or problem file the plan was made for (drawn under the routes)");
   view->add_option("--out", a->out, "write the HTML page ('-': standard output)")->required();
   view->add_option("--title", a->title, "page title (default: the plan's file name)");
+  view->add_option("--frames", a->frames,
+                   "frames.json of solve --frames DIR (or DIR): an epoch slider shows the SOM rings (paper Fig. 5)");
   view->add_flag("--force", a->force, "show a plan even if it records another map's SHA-256");
   add_grid_options(view, a->co.grid);
   cmds.push_back({view, [a] { return cmd_view(*a); }});

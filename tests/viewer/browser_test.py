@@ -13,7 +13,10 @@ Checks, for a polygon map (data/warehouse.txt, 3 robots) and a ROS map_server gr
     #t=T/2 puts each marker at the point half of the time along its path (computed here);
   - the screenshot shows each robot's colour;
   - the grid map's page embeds the grid as a PNG of the grid's size;
-  - a plan with a time per tour (fleet plans) shows the times and moves robot i at length_i / time_i.
+  - a plan with a time per tour (fleet plans) shows the times and moves robot i at length_i / time_i;
+  - a SOM run's frames.json (solve --frames DIR, view --frames DIR): the epoch slider's max is the
+    number of epochs; #epoch=last shows that epoch, one ring element per robot with as many points
+    as its ring has nodes in frames.json, placed by the page's map -> page transform.
 Exit 77 (CTest SKIP_RETURN_CODE) with a message when chromium is not installed.
 """
 
@@ -66,6 +69,7 @@ class Dom(html.parser.HTMLParser):
     def __init__(self, text):
         super().__init__()
         self.routes, self.markers, self.goals, self.legend, self.images, self.depot = [], [], [], [], [], None
+        self.rings, self.epoch_label = [], None
         self.selfcheck, self._in, self._open_goal = None, None, False
         self.feed(text)
 
@@ -74,6 +78,11 @@ class Dom(html.parser.HTMLParser):
         cls = a.get("class", "")
         if tag == "polyline" and cls == "route":
             self.routes.append(a)
+        elif tag == "polyline" and cls == "ring":
+            self.rings.append(a)
+        elif tag == "div" and a.get("id") == "epoch-label":
+            self._in = "epoch-label"
+            self.epoch_label = ""
         elif tag == "circle" and cls == "marker":
             self.markers.append(a)
         elif tag == "g" and cls == "goal":
@@ -93,7 +102,7 @@ class Dom(html.parser.HTMLParser):
             self.selfcheck = ""
 
     def handle_endtag(self, tag):
-        if tag in ("span", "pre", "title"):
+        if tag in ("span", "pre", "title", "div"):
             self._in = None
         if tag == "g":
             self._open_goal = False
@@ -105,6 +114,8 @@ class Dom(html.parser.HTMLParser):
             self.goals[-1]["title"] += data
         elif self._in == "selfcheck":
             self.selfcheck += data
+        elif self._in == "epoch-label":
+            self.epoch_label += data
 
 
 def points(attr):
@@ -126,6 +137,40 @@ def along(path, frac):
             return (path[k][0] + f * (path[k + 1][0] - path[k][0]), path[k][1] + f * (path[k + 1][1] - path[k][1]))
         d += s
     return tuple(path[-1])
+
+
+def page_transform(dom, plan):
+    """The page's map -> page transform, from the depot square (14 px wide) and the first route."""
+    dx, dy = float(dom.depot["x"]) + 7, float(dom.depot["y"]) + 7
+    p0 = plan["tours"][0]["path"]
+    q0 = points(dom.routes[0]["points"])
+    j = max(range(len(p0)), key=lambda n: math.dist(p0[0], p0[n]))
+    s = math.dist(q0[0], q0[j]) / math.dist(p0[0], p0[j])
+    return lambda p: (dx + (p[0] - plan["depot"][0]) * s, dy - (p[1] - plan["depot"][1]) * s)
+
+
+def check_frames(page, plan, frames, tag):
+    """#epoch=last: the last epoch's rings, one element per robot, nodes where frames.json puts them."""
+    epochs = frames["epochs"]
+    dom = Dom(browser("file://" + os.path.abspath(page) + "#epoch=last", "--dump-dom"))
+    sc = json.loads(dom.selfcheck)
+    k, last = len(plan["tours"]), epochs[-1]
+    if sc.get("epochs") != len(epochs) or sc["epoch_slider"]["max"] != len(epochs) or sc["epoch_slider"]["value"] != len(epochs):
+        fail(f"{tag}: epoch slider {sc.get('epoch_slider')} ({sc.get('epochs')} epochs), frames.json has {len(epochs)}")
+    if sc["epoch"] != last["epoch"] or not (dom.epoch_label or "").startswith(f"epoch {last['epoch']} "):
+        fail(f"{tag}: #epoch=last shows epoch {sc['epoch']} ('{dom.epoch_label}'), the last is {last['epoch']}")
+    if f"G = {last['gain']:.4g}"[:7] not in dom.epoch_label:
+        fail(f"{tag}: epoch label '{dom.epoch_label}' does not show G = {last['gain']}")
+    if len(dom.rings) != k or len(last["rings"]) != k:
+        fail(f"{tag}: {len(dom.rings)} ring elements, {len(last['rings'])} rings in frames.json, {k} robots")
+    to_page = page_transform(dom, plan)
+    for i, (e, ring) in enumerate(zip(dom.rings, last["rings"])):
+        pp = points(e["points"])
+        if len(pp) != len(ring) or sc["ring_nodes"][i] != len(ring):
+            fail(f"{tag}: ring {i} has {len(pp)} points on the page, {len(ring)} nodes in frames.json")
+        for q, node in zip(pp, ring):
+            if not near(q, to_page(node), 0.05):
+                fail(f"{tag}: ring {i} node {node} drawn at {q}, expected {to_page(node)}")
 
 
 def check_page(page, plan, tag, half_check=True, shot=None):
@@ -164,12 +209,7 @@ def check_page(page, plan, tag, half_check=True, shot=None):
             want = f"robot {tour.get('robot', i + 1)}, goal {g['data-order']} of {len(goals)}, input city {g['data-input']}"
             if g["title"] != want:
                 fail(f"{tag}: goal hover text '{g['title']}', expected '{want}'")
-    # Scale: page px per map unit, from the first route's extent in both frames.
-    p0 = plan["tours"][0]["path"]
-    q0 = points(dom.routes[0]["points"])
-    j = max(range(len(p0)), key=lambda n: math.dist(p0[0], p0[n]))
-    s = math.dist(q0[0], q0[j]) / math.dist(p0[0], p0[j])
-    to_page = lambda p: (dx + (p[0] - plan["depot"][0]) * s, dy - (p[1] - plan["depot"][1]) * s)
+    to_page = page_transform(dom, plan)
     # #t=end: every marker at its route's end; the clock at the slowest robot's time.
     speeds = [t["length"] / t["time"] if t.get("time") else 1.0 for t in plan["tours"]]
     t_end = max(L / v for L, v in zip(lengths, speeds))
@@ -262,7 +302,9 @@ def main():
         # A polygon map with three robots.
         wh = os.path.join(SOURCE, "data", "warehouse.txt")
         plan_path, page = os.path.join(tmp, "plan.json"), os.path.join(tmp, "plan.html")
-        run(CLI, "solve", wh, "--robots", "3", "--seed", "1", "--quiet", "--out", plan_path)
+        fdir = os.path.join(tmp, "frames")
+        run(CLI, "solve", wh, "--robots", "3", "--seed", "1", "--quiet", "--out", plan_path, "--frames", fdir,
+            "--width", "200")
         run(CLI, "view", plan_path, "--map", wh, "--out", page)
         plan = json.load(open(plan_path))
         shot = os.path.join(tmp, "shot.png")
@@ -273,6 +315,14 @@ def main():
         check_colours(shot, colours, "warehouse")
         if os.environ.get("POLYMTSP_VIEWER_SHOT"):
             shutil.copy(shot, os.environ["POLYMTSP_VIEWER_SHOT"])
+        # The SOM run's epochs (paper Fig. 5), from the folder solve --frames wrote.
+        frames = json.load(open(os.path.join(fdir, "frames.json")))
+        npng = len([f for f in os.listdir(fdir) if f.startswith("epoch_") and f.endswith(".png")])
+        if npng != len(frames["epochs"]) or npng < 2:
+            fail(f"frames: {npng} epoch pictures, {len(frames['epochs'])} epochs in frames.json")
+        epage = os.path.join(tmp, "epochs.html")
+        run(CLI, "view", plan_path, "--map", wh, "--frames", fdir, "--out", epage)
+        check_frames(epage, plan, frames, "frames")
         # A fleet plan (fields of issue 14: a time per tour, so robots move at different speeds),
         # shown without its map.
         for i, t in enumerate(plan["tours"]):

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "polymtsp/geometry/error.hpp"
 #include "polymtsp/grid/lattice.hpp"
@@ -54,6 +55,52 @@ std::optional<Point> optional_point(const json& obj, const char* key, const std:
       !std::isfinite((*it)[0].get<double>()) || !std::isfinite((*it)[1].get<double>()))
     throw InputError(fmt::format("{}: {}{} must be [x, y] (2 finite numbers), got {}", source, where, key, describe(*it)));
   return Point{(*it)[0].get<double>(), (*it)[1].get<double>()};
+}
+
+// ---- frames.json: the epochs of a SOM run (paper Fig. 5) ----
+
+constexpr const char* kFramesFormat = "polymtsp-frames";
+constexpr int kFramesVersion = 1;
+
+double finite_field(const json& obj, const char* key, const std::string& where, const std::string& source) {
+  const auto it = obj.find(key);
+  if (it == obj.end() || !it->is_number() || !std::isfinite(it->get<double>()))
+    throw InputError(
+        fmt::format("{}: {}{} must be a finite number, got {}", source, where, key, it == obj.end() ? "nothing" : describe(*it)));
+  return it->get<double>();
+}
+
+std::vector<Point> ring_from_json(const json& j, const std::string& where, const std::string& source) {
+  if (!j.is_array()) throw InputError(fmt::format("{}: {} must be an array of [x, y] nodes, got {}", source, where, describe(j)));
+  std::vector<Point> ring;
+  for (size_t k = 0; k < j.size(); ++k) {
+    const json& p = j[k];
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number() || !std::isfinite(p[0].get<double>()) ||
+        !std::isfinite(p[1].get<double>()))
+      throw InputError(fmt::format("{}: {}[{}] must be [x, y] (2 finite numbers), got {}", source, where, k, describe(p)));
+    ring.push_back({p[0].get<double>(), p[1].get<double>()});
+  }
+  return ring;
+}
+
+Frame frame_from_json(const json& e, size_t i, const std::string& source) {
+  const std::string where = fmt::format("epochs[{}].", i);
+  if (!e.is_object()) throw InputError(fmt::format("{}: epochs[{}] must be an object, got {}", source, i, describe(e)));
+  Frame f;
+  const auto ep = e.find("epoch");
+  if (ep == e.end() || !ep->is_number_integer() || ep->get<int64_t>() < 0 || ep->get<int64_t>() > INT32_MAX)
+    throw InputError(
+        fmt::format("{}: {}epoch must be an integer >= 0, got {}", source, where, ep == e.end() ? "nothing" : describe(*ep)));
+  f.epoch = static_cast<int>(ep->get<int64_t>());
+  f.gain = finite_field(e, "gain", where, source);
+  f.error = finite_field(e, "error", where, source);
+  const auto rings = e.find("rings");
+  if (rings == e.end() || !rings->is_array() || rings->empty())
+    throw InputError(fmt::format("{}: {}rings must be a non-empty array (one ring per robot), got {}", source, where,
+                                 rings == e.end() ? "nothing" : describe(*rings)));
+  for (size_t r = 0; r < rings->size(); ++r)
+    f.rings.push_back(ring_from_json((*rings)[r], fmt::format("{}rings[{}]", where, r), source));
+  return f;
 }
 
 // The occupancy grid as a data: URL PNG (viz::grid_grey_surface's greys) and where its corners
@@ -128,9 +175,24 @@ double drawn_width(const problem::PlanFile& plan, const ViewerMap* map) {
   return std::max(x1 - x0, 1e-9);
 }
 
+// The epochs for the page's slider, each checked to have one ring per robot of the plan.
+json frames_page_json(const Frames& frames, size_t robots) {
+  json a = json::array();
+  for (size_t i = 0; i < frames.epochs.size(); ++i) {
+    const Frame& f = frames.epochs[i];
+    if (f.rings.size() != robots)
+      throw InputError(
+          fmt::format("{}: epochs[{}].rings has {} rings, the plan has {} robots", frames.source, i, f.rings.size(), robots));
+    json rings = json::array();
+    for (const auto& r : f.rings) rings.push_back(ring_json(r));
+    a.push_back({{"epoch", f.epoch}, {"gain", f.gain}, {"error", f.error}, {"rings", std::move(rings)}});
+  }
+  return a;
+}
+
 // Everything the page's script draws, as one JSON document.
 json page_data(const json& doc, const problem::PlanFile& plan, const ViewerMap* map, const std::string& source,
-               const std::string& title) {
+               const std::string& title, const Frames* frames) {
   json d = {{"title", title},      {"solver", plan.solver},         {"unit", plan.world_unit},
             {"scale", plan.scale}, {"max_length", plan.max_length}, {"depot", point_json(plan.depot)}};
   if (auto t = optional_time(doc, "max_time", "", source)) d["max_time"] = *t;
@@ -144,6 +206,7 @@ json page_data(const json& doc, const problem::PlanFile& plan, const ViewerMap* 
   d["robots"] = json::array();
   for (size_t i = 0; i < plan.tours.size(); ++i)
     d["robots"].push_back(robot_json(plan.tours[i], doc["tours"][i], static_cast<int>(i), map, source));
+  d["frames"] = frames ? frames_page_json(*frames, plan.tours.size()) : json();
   return d;
 }
 
@@ -186,6 +249,8 @@ body{font:14px sans-serif;margin:0;display:flex;gap:12px;padding:10px;background
 #tip{position:fixed;pointer-events:none;background:#333;color:#fff;padding:3px 6px;border-radius:3px;font-size:12px;display:none}
 #controls{margin-top:10px}
 #slider{width:220px}
+#epochs{margin-top:10px}
+#epoch-slider{width:220px}
 .goal text{font-size:10px;fill:#000;pointer-events:none}
 )CSS";
 
@@ -203,6 +268,7 @@ constexpr const char* kScript = R"JS(
   if (D.border) D.border.forEach(grow);
   grow(D.depot);
   D.robots.forEach((r) => r.path.forEach(grow));
+  if (D.frames) D.frames.forEach((f) => f.rings.forEach((ring) => ring.forEach(grow)));
   const s = (WIDTH - 2 * PAD) / Math.max(x1 - x0, y1 - y0, 1e-9);
   const H = Math.ceil((y1 - y0) * s + 2 * PAD + 30);
   svg.setAttribute('width', WIDTH); svg.setAttribute('height', H);
@@ -259,6 +325,28 @@ constexpr const char* kScript = R"JS(
     });
     if (r.start) el('path', {d: 'M 0 -9 L 8 6 L -8 6 z', fill: r.colour, stroke: '#000', transform: 'translate(' + fmt(X(r.start)) + ' ' + fmt(Y(r.start)) + ')', class: 'start'}, g);
   });
+  // SOM epochs (paper Fig. 5): one thin polyline per robot through its ring's nodes, drawn over
+  // the routes; the epoch slider (1..number of epochs) picks the epoch.
+  const rings = D.frames ? D.robots.map((r, i) => el('polyline', {fill: 'none', stroke: r.colour, 'stroke-width': 1.2, 'stroke-opacity': 0.8, class: 'ring', 'data-robot': i}, groups[i])) : [];
+  let epoch = 0;  // index into D.frames
+  function showEpoch(k) {
+    epoch = Math.min(D.frames.length - 1, Math.max(0, k));
+    const f = D.frames[epoch];
+    rings.forEach((e, i) => e.setAttribute('points', pts(f.rings[i])));
+    document.getElementById('epoch-slider').value = epoch + 1;
+    document.getElementById('epoch-label').textContent = 'epoch ' + f.epoch + ' (' + (epoch + 1) + ' of ' + D.frames.length + '): G = ' + f.gain.toPrecision(4) + ', error = ' + f.error.toPrecision(4);
+    selfCheck();
+  }
+  if (D.frames) {
+    const box = document.createElement('div');
+    box.id = 'epochs';
+    const sl = document.createElement('input');
+    sl.type = 'range'; sl.id = 'epoch-slider'; sl.min = 1; sl.max = D.frames.length; sl.step = 1; sl.value = 1;
+    sl.addEventListener('input', () => showEpoch(Number(sl.value) - 1));
+    const lab = document.createElement('div'); lab.id = 'epoch-label';
+    box.append('SOM rings by epoch: ', sl, lab);
+    document.getElementById('controls').after(box);
+  }
   el('rect', {x: fmt(X(D.depot) - 7), y: fmt(Y(D.depot) - 7), width: 14, height: 14, fill: '#000', class: 'depot'}).appendChild(document.createElementNS(NS, 'title')).textContent = 'depot';
   // The moving robots above everything else (the depot included, where they all start).
   D.robots.forEach((r, i) => markers.push(el('circle', {r: 8, fill: r.colour, stroke: '#000', 'stroke-width': 2, class: 'marker', 'data-robot': i})));
@@ -341,20 +429,64 @@ constexpr const char* kScript = R"JS(
       t: t, t_end: T,
       markers: markers.map((m) => [Number(m.getAttribute('cx')), Number(m.getAttribute('cy'))]),
     };
+    if (D.frames) {
+      out.epochs = D.frames.length;
+      out.epoch = D.frames[epoch].epoch;
+      out.epoch_slider = {value: Number(document.getElementById('epoch-slider').value), max: Number(document.getElementById('epoch-slider').max)};
+      out.ring_nodes = rings.map((e) => (e.getAttribute('points') || '').split(' ').filter((x) => x).length);
+    }
     let e = document.getElementById('polymtsp-selfcheck');
     if (!e) { e = document.createElement('pre'); e.id = 'polymtsp-selfcheck'; e.style.display = 'none'; document.body.appendChild(e); }
     e.textContent = JSON.stringify(out);
   }
   const h = /^#t=(end|[0-9.eE+-]+)$/.exec(location.hash);
   place(h ? (h[1] === 'end' ? T : Number(h[1])) : 0);
+  // #epoch=last / #epoch=N (1-based slider position) for tests and links.
+  const he = /^#epoch=(last|[0-9]+)$/.exec(location.hash);
+  if (D.frames) showEpoch(he ? (he[1] === 'last' ? D.frames.length - 1 : Number(he[1]) - 1) : 0);
 })();
 )JS";
 
 }  // namespace
 
-std::string plan_viewer_html(const json& doc, const std::string& source, const ViewerMap* map, const std::string& title) {
+std::string frames_json_text(const std::vector<Frame>& epochs) {
+  json a = json::array();
+  for (const Frame& f : epochs) {
+    json rings = json::array();
+    for (const auto& r : f.rings) rings.push_back(ring_json(r));
+    a.push_back({{"epoch", f.epoch}, {"gain", f.gain}, {"error", f.error}, {"rings", std::move(rings)}});
+  }
+  return json{{"format", kFramesFormat}, {"version", kFramesVersion}, {"epochs", std::move(a)}}.dump() + "\n";
+}
+
+Frames frames_from_json(const std::string& text, const std::string& source) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(fmt::format("{}: not valid JSON ({})", source, e.what()));
+  }
+  if (!doc.is_object()) throw InputError(fmt::format("{}: must be a JSON object (frames.json of solve --frames)", source));
+  if (doc.value("format", json()) != kFramesFormat)
+    throw InputError(fmt::format("{}: format must be \"{}\", got {}", source, kFramesFormat,
+                                 doc.contains("format") ? describe(doc["format"]) : "nothing"));
+  if (doc.value("version", json()) != kFramesVersion)
+    throw InputError(fmt::format("{}: version must be {}, got {}", source, kFramesVersion,
+                                 doc.contains("version") ? describe(doc["version"]) : "nothing"));
+  const auto epochs = doc.find("epochs");
+  if (epochs == doc.end() || !epochs->is_array() || epochs->empty())
+    throw InputError(
+        fmt::format("{}: epochs must be a non-empty array, got {}", source, epochs == doc.end() ? "nothing" : describe(*epochs)));
+  Frames f;
+  f.source = source;
+  for (size_t i = 0; i < epochs->size(); ++i) f.epochs.push_back(frame_from_json((*epochs)[i], i, source));
+  return f;
+}
+
+std::string plan_viewer_html(const json& doc, const std::string& source, const ViewerMap* map, const std::string& title,
+                             const Frames* frames) {
   const problem::PlanFile plan = problem::plan_from_json(doc, source);
-  const json data = page_data(doc, plan, map, source, title);
+  const json data = page_data(doc, plan, map, source, title, frames);
   return fmt::format(
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{0}</title>\n<style>{1}</style>\n</head>\n"
       "<body>\n<svg id=\"view\" xmlns=\"http://www.w3.org/2000/svg\"></svg>\n<div id=\"side\">\n<h1>{0}</h1>\n"
