@@ -82,10 +82,11 @@ fi
 
 CASE="frames"
 solve --frames frames --epochs 3 || bad "$CASE: exit $?"
-[[ $(ls frames) == $'epoch_001.png\nepoch_002.png\nepoch_003.png' ]] || bad "$CASE: frames holds '$(ls -A frames)'"
+[[ $(ls frames) == $'epoch_001.png\nepoch_002.png\nepoch_003.png\nframes.json' ]] || bad "$CASE: frames holds '$(ls -A frames)'"
 touch frames/keep.txt
 solve --frames frames --epochs 2 || bad "$CASE (existing folder): exit $?"
-[[ $(ls -A frames) == $'epoch_001.png\nepoch_002.png\nepoch_003.png\nkeep.txt' ]] || bad "$CASE (existing folder): frames holds '$(ls -A frames)'"
+[[ $(ls -A frames) == $'epoch_001.png\nepoch_002.png\nepoch_003.png\nframes.json\nkeep.txt' ]] || bad "$CASE (existing folder): frames holds '$(ls -A frames)'"
+[[ $(grep -o '"epoch":' frames/frames.json | wc -l) == 2 ]] || bad "$CASE (existing folder): frames.json is not the 2 epochs of the new run"
 msg=$(solve --frames new_frames --out plan.json --svg nodir/x.svg 2>&1); rc=$?
 [[ $rc -eq 2 && "$msg" == "polymtsp: error: --svg nodir/x.svg: directory nodir does not exist" ]] || bad "$CASE (bad --svg): $rc '$msg'"
 only frames
