@@ -78,8 +78,8 @@ class Dom(html.parser.HTMLParser):
         cls = a.get("class", "")
         if tag == "polyline" and cls == "route":
             self.routes.append(a)
-        elif tag == "polyline" and cls == "ring":
-            self.rings.append(a)
+        elif tag in ("polyline", "polygon") and cls == "ring":
+            self.rings.append(dict(a, tag=tag))
         elif tag == "div" and a.get("id") == "epoch-label":
             self._in = "epoch-label"
             self.epoch_label = ""
@@ -165,6 +165,8 @@ def check_frames(page, plan, frames, tag):
         fail(f"{tag}: {len(dom.rings)} ring elements, {len(last['rings'])} rings in frames.json, {k} robots")
     to_page = page_transform(dom, plan)
     for i, (e, ring) in enumerate(zip(dom.rings, last["rings"])):
+        if e["tag"] != "polygon":  # the warehouse robots have closed tours: their rings are cycles
+            fail(f"{tag}: ring {i} of a closed tour is drawn as a {e['tag']}, not a closed polygon")
         pp = points(e["points"])
         if len(pp) != len(ring) or sc["ring_nodes"][i] != len(ring):
             fail(f"{tag}: ring {i} has {len(pp)} points on the page, {len(ring)} nodes in frames.json")

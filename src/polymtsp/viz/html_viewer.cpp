@@ -182,7 +182,7 @@ json frames_page_json(const Frames& frames, size_t robots) {
     const Frame& f = frames.epochs[i];
     if (f.rings.size() != robots)
       throw InputError(
-          fmt::format("{}: epochs[{}].rings has {} rings, the plan has {} robots", frames.source, i, f.rings.size(), robots));
+          fmt::format("{}: epochs[{}].rings has {} ring(s), the plan has {} robot(s)", frames.source, i, f.rings.size(), robots));
     json rings = json::array();
     for (const auto& r : f.rings) rings.push_back(ring_json(r));
     a.push_back({{"epoch", f.epoch}, {"gain", f.gain}, {"error", f.error}, {"rings", std::move(rings)}});
@@ -325,9 +325,11 @@ constexpr const char* kScript = R"JS(
     });
     if (r.start) el('path', {d: 'M 0 -9 L 8 6 L -8 6 z', fill: r.colour, stroke: '#000', transform: 'translate(' + fmt(X(r.start)) + ' ' + fmt(Y(r.start)) + ')', class: 'start'}, g);
   });
-  // SOM epochs (paper Fig. 5): one thin polyline per robot through its ring's nodes, drawn over
-  // the routes; the epoch slider (1..number of epochs) picks the epoch.
-  const rings = D.frames ? D.robots.map((r, i) => el('polyline', {fill: 'none', stroke: r.colour, 'stroke-width': 1.2, 'stroke-opacity': 0.8, class: 'ring', 'data-robot': i}, groups[i])) : [];
+  // SOM epochs (paper Fig. 5): one thin line per robot through its ring's nodes, drawn over the
+  // routes; the epoch slider (1..number of epochs) picks the epoch. A closed tour's ring is a
+  // cycle (polygon); an open or fixed-end route's is a chain (polyline), as the SOM treats them.
+  const closedRoute = (r) => r.path.length > 1 && r.path[0][0] === r.path[r.path.length - 1][0] && r.path[0][1] === r.path[r.path.length - 1][1];
+  const rings = D.frames ? D.robots.map((r, i) => el(closedRoute(r) ? 'polygon' : 'polyline', {fill: 'none', stroke: r.colour, 'stroke-width': 1.2, 'stroke-opacity': 0.8, class: 'ring', 'data-robot': i}, groups[i])) : [];
   let epoch = 0;  // index into D.frames
   function showEpoch(k) {
     epoch = Math.min(D.frames.length - 1, Math.max(0, k));
