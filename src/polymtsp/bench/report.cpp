@@ -34,7 +34,10 @@ struct Run {
   std::string key, problem, set, solver;
   int k = 0, n = 0;
   double L = 0, CE = 0, CQ = 0, T = 0;
+  double max_time = 0;  ///< the fleet objective, seconds (L for lines written before fleets)
   bool valid = false;
+  bool feasible = true;  ///< within every robot's max_length
+  bool fleet = false;    ///< the problem states its fleet (the line has "fleet")
 };
 
 using RunList = std::vector<const Run*>;
@@ -72,11 +75,14 @@ std::optional<Run> parse_run(const std::string& line) {
     r.k = json_int(r.j.at("k"), "k", 1, std::numeric_limits<int>::max());
     r.n = json_int(r.j.at("n"), "n", 0, std::numeric_limits<int>::max());
     r.valid = r.j.value("valid", false);
+    r.fleet = r.j.contains("fleet");
+    r.feasible = r.j.value("feasible", true);
     if (r.valid) {
       r.L = r.j.at("L");
       r.CE = r.j.at("CE");
       r.CQ = r.j.at("CQ");
       r.T = r.j.at("time_s").get<double>() + r.j.value("prep_s", 0.0);
+      r.max_time = r.j.value("max_time", r.L);
     }
   } catch (const std::exception&) {
     return std::nullopt;
@@ -334,6 +340,37 @@ std::string best_known_table(const Groups& g) {
   return any_bk ? bk + "\n" : std::string();
 }
 
+// Problems with a fleet (issue 14): per problem and solver the share of valid runs that kept
+// every robot within its max_length, the longest route time over all valid runs (mean) and over
+// the feasible ones (best), L and the time per run. Empty when no run has a fleet.
+std::string fleet_table(const Groups& g) {
+  std::string md;
+  for (const auto& p : g.problems)
+    for (int k : g.ks)
+      for (const auto& s : g.solvers) {
+        const auto& v = g.runs(p, k, s);
+        if (v.empty() || !v.front()->fleet) continue;
+        std::vector<double> times, feasible_times, Ls, Ts;
+        for (const Run* r : v) {
+          times.push_back(r->max_time);
+          if (r->feasible) feasible_times.push_back(r->max_time);
+          Ls.push_back(r->L);
+          Ts.push_back(r->T);
+        }
+        const double best = feasible_times.empty() ? NAN : *std::min_element(feasible_times.begin(), feasible_times.end());
+        md += fmt::format("| {} | {} | {} | {} | {} % | {} | {} | {} | {} |\n", p, k, s, v.size(),
+                          fmt_num(100.0 * feasible_times.size() / v.size(), "{:.0f}"), fmt_num(mean(times), "{:.3f}"),
+                          fmt_num(best, "{:.3f}"), fmt_num(mean(Ls), "{:.3f}"), fmt_num(mean(Ts), "{:.3f}"));
+      }
+  if (md.empty()) return md;
+  return "## Fleet problems (issue 14)\n\nfeasible = share of the valid runs whose every route is within its robot's "
+         "max_length; max_time = the longest route time (length / speed, s), mean over the valid runs and best over the "
+         "feasible ones; L = the longest route length; T = mean seconds per run (solve + preprocessing).\n\n"
+         "| problem | k | solver | runs | feasible | mean max_time | best feasible max_time | mean L | T [s] |\n"
+         "|---|---|---|---|---|---|---|---|---|\n" +
+         md + "\n";
+}
+
 // Figure 8: mean time against n per solver, for k = 3 if present (else the smallest k), as
 // time_vs_n.svg and .png. Returns the report's section.
 std::string time_chart(const Groups& g, const fs::path& out) {
@@ -367,6 +404,7 @@ problem::Problem load_run_problem(const Run& run) {
   po.robot_radius = run.j.value("robot_radius", 0.0);
   const std::string depot = run.j.value("depot_rule", "");
   if (!depot.empty()) problem::parse_depot(depot, po);
+  if (run.j.contains("fleet")) po.fleet = problem::fleet_from_json(run.j["fleet"].dump(), run.key + ": fleet");
   return io::load_problem(run.j.at("problem_file"), po);
 }
 
@@ -436,6 +474,7 @@ ReportSummary write_report(const ReportOptions& opt) {
   aggregate_tables(g, md, acsv);
   write_text(out / "aggregates.csv", acsv);
   md += best_known_table(g);
+  md += fleet_table(g);
   md += time_chart(g, out);
   if (opt.pictures) md += best_pictures(g, out);
   if (sum.invalid > 0) md += invalid_runs(rs.runs);

@@ -61,6 +61,7 @@ Prepared load_or_sense(const ProblemSpec& p, const fs::path& dir, int threads) {
   problem::ProblemOptions po;
   po.robot_radius = p.robot_radius;  // resolved by the suite reader (the file's ROBOT_RADIUS when left out)
   po.threads = threads;
+  po.fleet = p.fleet;  // its points are checked against the free space here, before the folder is touched
   Prepared out;
   try {
     if (!p.depot.empty()) problem::parse_depot(p.depot, po);
@@ -108,8 +109,9 @@ Prepared load_or_sense(const ProblemSpec& p, const fs::path& dir, int threads) {
 // exceeds its cities (every run would only record that error).
 Prepared prepare_problem(const Suite& s, const ProblemSpec& p, const fs::path& dir, int threads) {
   Prepared out = load_or_sense(p, dir, threads);
+  if (p.fleet) return out;  // k is the fleet's size, and its robots may visit no goal: plan() checks the fleet
   try {
-    for (int k : problem_ks(s, p)) solvers::check_robots(k, out.problem->size() - 1, "k");
+    for (int k : problem_ks(s, p)) solvers::check_robots(k, out.problem->goal_count(), "k");
   } catch (const InputError& e) {
     throw InputError(fmt::format("problem '{}': {}", p.name, e.what()));
   }
@@ -196,7 +198,8 @@ nlohmann::json describe_run(const Suite& suite, const RunSpec& r, const Prepared
   line["k"] = r.k;
   line["trial"] = r.trial;
   line["seed"] = r.seed;
-  line["n"] = pr.size() - 1;
+  line["n"] = pr.goal_count();
+  if (ps.fleet) line["fleet"] = ps.fleet_json;  // bench-report rebuilds the problem with it (pictures)
   line["prep_s"] = pr.preprocessing_seconds();
   if (!pr.has_map()) {
     // By the instance's own name, else by the file name without its "_m" suffix (some
@@ -215,7 +218,9 @@ nlohmann::json describe_run(const Suite& suite, const RunSpec& r, const Prepared
 }
 
 // Plans the run through the facade (the same call as `polymtsp solve`) and adds its result to
-// the line; an error becomes an invalid run. Returns whether the run is valid.
+// the line; an error becomes an invalid run. Returns whether the run is valid: a plan over a
+// robot's max_length is valid but infeasible ("feasible": false, "over_limit" says by how much),
+// as `polymtsp solve` writes it (exit 3), so the report can count the feasibility rate.
 bool add_result(nlohmann::json& line, const problem::Problem& pr, const RunSpec& r, const SolverSpec& sv, double time_limit) {
   try {
     PlanRequest rq;
@@ -225,19 +230,23 @@ bool add_result(nlohmann::json& line, const problem::Problem& pr, const RunSpec&
     rq.time_limit = time_limit;
     rq.params = sv.params;
     const Plan p = plan(pr, rq);
+    const bool valid = p.validation.ok() || p.validation.status == problem::ValidationStatus::OverLengthLimit;
     line["L"] = p.max_length;
+    line["max_time"] = p.max_time;
+    line["feasible"] = p.feasible;
+    if (!p.feasible) line["over_limit"] = p.over_limit;
     line["CE"] = p.total_length;
     line["CQ"] = p.cq;
     line["time_s"] = p.time_s;
     line["iterations"] = p.iterations;
     line["status"] = solvers::status_name(p.status);
-    line["valid"] = p.validation.ok();
+    line["valid"] = valid;
     line["validation"] = p.validation.detail;
     line["lower_bound"] = p.lower_bound;
     nlohmann::json tours = nlohmann::json::array();
     for (const auto& t : p.tours) tours.push_back(t.cities);
     line["tours"] = tours;
-    return p.validation.ok();
+    return valid;
   } catch (const std::exception& e) {
     line["valid"] = false;
     line["validation"] = std::string("error: ") + e.what();

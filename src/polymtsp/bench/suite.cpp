@@ -9,9 +9,9 @@
 #include <set>
 #include <string_view>
 
-#include "polymtsp/problem/json_fields.hpp"
 #include "polymtsp/geometry/error.hpp"
 #include "polymtsp/io/map_file.hpp"
+#include "polymtsp/problem/json_fields.hpp"
 #include "polymtsp/problem/problem.hpp"
 #include "polymtsp/solvers/registry.hpp"
 
@@ -190,12 +190,25 @@ std::string resolve_path(const fs::path& base, const std::string& p) {
   return fs::path(p).is_absolute() ? p : (base / p).lexically_normal().string();
 }
 
+// The entry's "fleet" (docs/BENCH.md): fleet.json's object inline. Its size is the problem's
+// only k, so a "k" beside it would either repeat it or contradict it: refused either way.
+void parse_fleet(ProblemSpec& p, const nlohmann::json& pj, const std::string& where) {
+  const nlohmann::json& fj = pj["fleet"];
+  if (!fj.is_object())
+    throw InputError(fmt::format("{}: fleet must be an object {{\"robots\": [...]}} as in fleet.json (docs/FLEET.md)", where));
+  if (pj.contains("k"))
+    throw InputError(fmt::format("{}: give either 'k' or 'fleet' (with a fleet, k is its number of robots)", where));
+  p.fleet = problem::fleet_from_json(fj.dump(), where + ": fleet");
+  p.fleet_json = fj;
+  p.k = {static_cast<int>(p.fleet->robots.size())};
+}
+
 // One entry of 'problems' (names already used: `names`, extended).
 ProblemSpec parse_problem(const nlohmann::json& pj, const std::string& path, const fs::path& base, uint64_t base_seed,
                           std::set<std::string>& names) {
   ProblemSpec p;
   const std::string where = fmt::format("{}: problem '{}'", path, pj.value("name", std::string("?")));
-  only_keys(pj, {"name", "map", "instance", "range", "depot", "robot_radius", "set", "k", "comment"}, where);
+  only_keys(pj, {"name", "map", "instance", "range", "depot", "robot_radius", "set", "k", "fleet", "comment"}, where);
   p.name = pj.value("name", std::string());
   if (p.name.empty()) throw InputError(fmt::format("{}: every problem needs a name", path));
   check_name(p.name, "problem name", path);
@@ -216,6 +229,7 @@ ProblemSpec parse_problem(const nlohmann::json& pj, const std::string& path, con
   }
   p.set = pj.value("set", std::string());
   if (pj.contains("k")) p.k = k_list(pj["k"], where);
+  if (pj.contains("fleet")) parse_fleet(p, pj, where);
   resolve_from_file(p, base_seed, where);
   return p;
 }
@@ -320,6 +334,7 @@ nlohmann::json problem_identity(const ProblemSpec& p) {
                       {"depot", p.depot},
                       {"robot_radius", p.robot_radius ? nlohmann::json(*p.robot_radius) : nlohmann::json()}};
   if (p.range) j["sensing"] = p.sensing_key;
+  if (p.fleet) j["fleet"] = p.fleet_json;  // only with one: cells recorded before fleets keep their fingerprints
   return j;
 }
 

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "polymtsp/problem/fleet.hpp"
+
 namespace polymtsp::bench {
 
 struct ProblemSpec {
@@ -18,8 +20,14 @@ struct ProblemSpec {
   /// (0 if it has none), as `polymtsp solve` takes it. parse_suite_text resolves it once, so in a
   /// loaded suite it holds the radius the runs use (run lines, cell fingerprints, sensing).
   std::optional<double> robot_radius;
-  std::string set;                   ///< problem set for aggregate tables (e.g. "middle", "large")
-  std::vector<int> k;                ///< overrides the suite's k list when non-empty
+  std::string set;     ///< problem set for aggregate tables (e.g. "middle", "large")
+  std::vector<int> k;  ///< overrides the suite's k list when non-empty
+  /// The robots (docs/FLEET.md's fleet.json object, given inline as the entry's "fleet"; points in
+  /// the file's map units, checked against the free space when the problem is loaded). None: the
+  /// paper's fleet of k robots at the depot. With a fleet the problem's k is the fleet's size:
+  /// parse_suite_text sets `k` to {size}, and an entry that also lists "k" is refused.
+  std::optional<problem::Fleet> fleet;
+  nlohmann::json fleet_json;         ///< the "fleet" object as written (null without one): fingerprints and run lines hold it
   std::optional<double> best_known;  ///< reference L (world units) for Euclidean instances, per k via best_known_csv
   uint64_t sensing_seed = 0;         ///< with range: seed of the sensor placement, sensing_seed(base_seed, name)
   /// With range: 16 hex digits hashing what decides the sensed cities (the map file's bytes,
