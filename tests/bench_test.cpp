@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "polymtsp/problem/json_fields.hpp"
+#include "polymtsp/bench/report.hpp"
 #include "polymtsp/bench/run_store.hpp"
 #include "polymtsp/bench/runner.hpp"
 #include "polymtsp/bench/suite.hpp"
@@ -19,9 +19,10 @@
 #include "polymtsp/io/load_problem.hpp"
 #include "polymtsp/io/map_file.hpp"
 #include "polymtsp/io/map_writer.hpp"
+#include "polymtsp/plan.hpp"
+#include "polymtsp/problem/json_fields.hpp"
 #include "polymtsp/problem/problem.hpp"
 #include "polymtsp/problem/solution.hpp"
-#include "polymtsp/plan.hpp"
 
 namespace pb = polymtsp::bench;
 using nlohmann::json;
@@ -442,4 +443,90 @@ TEST(Runner, ResumeAfterARangeEditNeverReusesTheOldCities) {
   // The same cities as in a fresh folder.
   run(suite(w4 + ", " + v, "genius-fast"), t.path / "fresh");
   EXPECT_EQ(slurp(file4), slurp(run_lines(t.path / "fresh").at("w|genius-fast|2|0")["problem_file"].get<std::string>()));
+}
+
+namespace {
+
+// Two fleet problems on the warehouse: two robots from two corners (one open-ended at speed 2),
+// and one robot from the centre depot whose battery (45 m) is below every closed tour through
+// the 41 cities; `extra` is spliced into the second problem's entry.
+std::string fleet_suite_text(const std::string& extra = "") {
+  return R"({"problems": [
+      {"name": "f", "map": "data/warehouse.txt",
+       "fleet": {"robots": [{"start": [1, 1], "end": "open", "speed": 2}, {"start": [29, 1]}]}},
+      {"name": "lim", "map": "data/warehouse.txt", "fleet": {"robots": [{"max_length": 45}]})" +
+         extra + R"(}],
+    "solvers": ["genius-fast"], "trials": 1})";
+}
+
+// The Problem of a run line's fleet, as bench-report rebuilds it.
+polymtsp::problem::Problem fleet_problem(const json& line) {
+  polymtsp::problem::ProblemOptions po;
+  po.fleet = polymtsp::problem::fleet_from_json(line["fleet"].dump(), "line");
+  return polymtsp::io::load_problem(POLYMTSP_SOURCE_DIR "/data/warehouse.txt", po);
+}
+
+// The line's tours rebuilt on `pr` (exact lengths and times, the problem's fleet).
+polymtsp::problem::Solution line_solution(const polymtsp::problem::Problem& pr, const json& line) {
+  std::vector<std::vector<int>> tours;
+  for (const auto& t : line["tours"]) {
+    tours.emplace_back();
+    for (const auto& c : t) tours.back().push_back(pr.oracle_index(c.get<int>()));
+  }
+  return polymtsp::problem::build_solution(pr, tours);
+}
+
+}  // namespace
+
+TEST(Suite, AFleetSetsTheProblemsKAndEntersItsFingerprint) {
+  const auto s = parse(fleet_suite_text());
+  ASSERT_TRUE(s.problems[0].fleet && s.problems[1].fleet);
+  EXPECT_EQ(s.problems[0].k, std::vector<int>{2});
+  EXPECT_EQ(s.problems[1].k, std::vector<int>{1});
+  EXPECT_EQ(pb::enumerate_runs(s).size(), 2u);
+  EXPECT_EQ(error_of([] { parse(fleet_suite_text(R"(, "k": [1])")); }),
+            "t.json: problem 'lim': give either 'k' or 'fleet' (with a fleet, k is its number of robots)");
+  // Another battery is another cell: --resume must not take the old runs for it.
+  auto other = fleet_suite_text();
+  other.replace(other.find("45"), 2, "46");
+  const auto a = pb::cell_fingerprints(s), b = pb::cell_fingerprints(parse(other));
+  EXPECT_EQ(a.at("f|genius-fast"), b.at("f|genius-fast"));
+  EXPECT_NE(a.at("lim|genius-fast"), b.at("lim|genius-fast"));
+}
+
+TEST(Runner, FleetRunsRecordMaxTimeAndFeasibility) {
+  TempDir t("fleet_runs");
+  const auto s = parse(fleet_suite_text());
+  ASSERT_EQ(run(s, t.path / "out").invalid, 0);
+  const auto lines = run_lines(t.path / "out");
+  for (const char* key : {"f|genius-fast|2|0", "lim|genius-fast|1|0"}) {
+    const json& line = lines.at(key);
+    ASSERT_TRUE(line.contains("fleet")) << key;
+    const auto pr = fleet_problem(line);
+    const auto sol = line_solution(pr, line);
+    // The recorded objective and feasibility are those of the recorded tours.
+    EXPECT_DOUBLE_EQ(line["max_time"].get<double>(), sol.max_time()) << key;
+    EXPECT_DOUBLE_EQ(line["L"].get<double>(), sol.max_length()) << key;
+    bool within = true;
+    for (size_t r = 0; r < sol.tours.size(); ++r) within = within && sol.tours[r].length <= pr.fleet()[r].max_length;
+    EXPECT_EQ(line["feasible"].get<bool>(), within) << key;
+  }
+  // Every closed tour through the cities is longer than lim's battery (the lower bound says so),
+  // yet the plan is valid, recorded as infeasible with the excess.
+  const json& lim = lines.at("lim|genius-fast|1|0");
+  ASSERT_GT(polymtsp::problem::lower_bound(fleet_problem(lim), 1), 45);
+  EXPECT_TRUE(lim["valid"].get<bool>());
+  EXPECT_FALSE(lim["feasible"].get<bool>());
+  EXPECT_NE(lim["over_limit"].get<std::string>().find("exceeds its max_length 45"), std::string::npos) << lim["over_limit"];
+
+  pb::ReportOptions ro;
+  ro.dirs = {(t.path / "out").string()};
+  ro.out = (t.path / "report").string();
+  ro.pictures = true;  // rebuilds the problems with their fleets
+  const auto sum = pb::write_report(ro);
+  const std::string md = slurp(sum.markdown_path);
+  EXPECT_NE(md.find("## Fleet problems"), std::string::npos);
+  EXPECT_NE(md.find("| lim | 1 | genius-fast | 1 | 0 % |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| f | 2 | genius-fast | 1 | 100 % |"), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(t.path / "report" / "best_lim_k1.png"));
 }
