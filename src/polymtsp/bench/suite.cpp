@@ -198,7 +198,13 @@ void parse_fleet(ProblemSpec& p, const nlohmann::json& pj, const std::string& wh
     throw InputError(fmt::format("{}: fleet must be an object {{\"robots\": [...]}} as in fleet.json (docs/FLEET.md)", where));
   if (pj.contains("k"))
     throw InputError(fmt::format("{}: give either 'k' or 'fleet' (with a fleet, k is its number of robots)", where));
-  p.fleet = problem::fleet_from_json(fj.dump(), where + ": fleet");
+  // Named "fleet" only: its points' labels ("fleet: robots[0].start") reach the runner's messages,
+  // which name the problem themselves.
+  try {
+    p.fleet = problem::fleet_from_json(fj.dump(), "fleet");
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", where, e.what()));
+  }
   p.fleet_json = fj;
   p.k = {static_cast<int>(p.fleet->robots.size())};
 }
