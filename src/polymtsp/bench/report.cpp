@@ -176,11 +176,15 @@ Groups group_runs(const std::vector<Run>& runs, ReportSummary& sum) {
   return g;
 }
 
-// The run with the smallest L (the first of equals; null when none).
+// Whether run a is better than run b: feasible before over a battery limit (issue 14; runs
+// without a fleet are all feasible), then the smaller L.
+bool better(const Run& a, const Run& b) { return a.feasible != b.feasible ? a.feasible : a.L < b.L; }
+
+// The best run by `better` (the first of equals; null when none).
 const Run* best_of(const RunList& v) {
   const Run* best = nullptr;
   for (const Run* r : v)
-    if (!best || r->L < best->L) best = r;
+    if (!best || better(*r, *best)) best = r;
   return best;
 }
 
@@ -188,11 +192,12 @@ const Run* best_of(const RunList& v) {
 const Run* best_run(const std::map<std::string, RunList>& cell) {
   const Run* best = nullptr;
   for (const auto& [s, v] : cell)
-    if (const Run* r = best_of(v); r && (!best || r->L < best->L)) best = r;
+    if (const Run* r = best_of(v); r && (!best || better(*r, *best))) best = r;
   return best;
 }
 
-// L_REF of Tables 5/6: the best L of any solver for the problem and k.
+// L_REF of Tables 5/6: the best L of any solver for the problem and k (of a feasible run when
+// there is one).
 double lref(const Groups& g, const std::string& p, int k) {
   const Run* best = best_run(g.cell(p, k));
   return best ? best->L : INFINITY;
