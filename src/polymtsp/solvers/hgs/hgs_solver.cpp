@@ -68,7 +68,7 @@ std::vector<ParamSpec> param_specs(const HgsParams& d) {
        0,
        d.seed_solver,
        "",
-       "solver whose solution seeds the population (uniform fleet visiting every city)",
+       "solver whose solution seeds the population",
        {"none", "som-cc", "som-cc+genius"}},
       {"seed_max_goals", ParamType::Integer, 0, kMax, d.seed_max_goals, "goals", "seed only up to this many goals", {}},
       {"focus", ParamType::Integer, 0, 2, d.focus, "", "1: relocate the longest route's goals to every position", {}},
@@ -117,8 +117,9 @@ SolveResult solve(const SolverContext& ctx, const HgsParams& params) {
   }
   Genetic ga(*ins, params, ctx.seed, ctx.stop, ctx.observer);
   std::vector<std::vector<int>> seed;
-  if (params.seed_solver != "none" && n <= params.seed_max_goals && is_uniform(fleet_of(ctx)) &&
-      n == ctx.oracle.city_count() - 1) {
+  // Every registry solver takes the fleet (issue 14), so the seed also serves fleets; SOM-cc's
+  // length-limit repair often makes it the only feasible individual of a limited run.
+  if (params.seed_solver != "none" && n <= params.seed_max_goals) {
     const SolverInfo& seeder = find_solver(params.seed_solver);
     const Observer quiet;  // the seed's epochs are not this run's iterations
     const SolverContext sub{ctx.oracle, ctx.scale, ctx.diagonal, ctx.robots, ctx.seed, ctx.stop, quiet, ctx.goals, ctx.fleet};
@@ -126,6 +127,10 @@ SolveResult solve(const SolverContext& ctx, const HgsParams& params) {
   }
   const Individual best = ga.run(res.status, res.iterations, seed.empty() ? nullptr : &seed);
   res.tours = best.routes;
+  // The penalty can leave the best individual just over a battery limit (measured: 0.24 m over 45 m
+  // on suites/fleet.json potholes_limit, all seeds); the greedy repair moves goals to routes that
+  // stay within their limits, and is a no-op without limits or when already feasible.
+  repair_length_limits(ctx.oracle, ctx.scale, fleet_of(ctx), res.tours);
   return res;
 }
 

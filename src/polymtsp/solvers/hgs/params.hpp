@@ -42,8 +42,7 @@ struct HgsParams {
   /// critical one too).
   int pair_acceptance = 0;
   /// Seed the population with this registry solver's solution (issue 15 item 1): "none",
-  /// "som-cc" or "som-cc+genius"; only for a uniform fleet visiting every city (those solvers
-  /// know no fleet) and at most `seed_max_goals` goals. The seed is educated like any
+  /// "som-cc" or "som-cc+genius" (both take the fleet); only up to `seed_max_goals` goals. The seed is educated like any
   /// individual, so the result is never worse than the seed.
   std::string seed_solver = "som-cc";
   /// See seed_solver, goals. The limit keeps GENIUS's quadratic memory and its unpolled phases
