@@ -159,9 +159,10 @@ Plan plan_with_flags(const Problem& pr, const PlanRequest& rq) {
 int cmd_solve(SolveOptions& so) {
   // Request errors (solver, its flags, --frames) come before any file is read.
   const solvers::SolverInfo& solver = solvers::find_solver(so.solver);
+  const bool robots_given = so.robots > 0;
   std::optional<problem::Fleet> fleet = fleet_of_flags(so);
   PlanRequest rq;
-  rq.robots = so.robots;
+  rq.robots = fleet && !robots_given ? 0 : so.robots;  // 0: the fleet's size (its messages then name the fleet)
   rq.solver = so.solver;
   rq.seed = so.seed;
   rq.time_limit = so.time_limit;

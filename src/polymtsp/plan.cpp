@@ -19,6 +19,7 @@ int robots_of(const Problem& pr, const PlanRequest& rq) {
 void check_request(const Problem& pr, const PlanRequest& rq) {
   const int n = pr.goal_count();
   if (n < 1) throw InputError(fmt::format("{}: no cities to visit besides the depot", pr.name()));
+  if (rq.robots == 0) problem::check_fleet_fits(pr);  // the fleet alone says how many robots
   solvers::check_robots(robots_of(pr, rq), n, "robots");
   if (rq.time_limit && !(std::isfinite(*rq.time_limit) && *rq.time_limit > 0))
     throw InputError("time_limit", fmt::format("must be a positive number of seconds, got {}", *rq.time_limit));

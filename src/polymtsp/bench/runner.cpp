@@ -109,8 +109,11 @@ Prepared load_or_sense(const ProblemSpec& p, const fs::path& dir, int threads) {
 // exceeds its cities (every run would only record that error).
 Prepared prepare_problem(const Suite& s, const ProblemSpec& p, const fs::path& dir, int threads) {
   Prepared out = load_or_sense(p, dir, threads);
-  if (p.fleet) return out;  // k is the fleet's size, and its robots may visit no goal: plan() checks the fleet
   try {
+    if (p.fleet) {
+      problem::check_fleet_fits(*out.problem);  // k is the fleet's size
+      return out;
+    }
     for (int k : problem_ks(s, p)) solvers::check_robots(k, out.problem->goal_count(), "k");
   } catch (const InputError& e) {
     throw InputError(fmt::format("problem '{}': {}", p.name, e.what()));

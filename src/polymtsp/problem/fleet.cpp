@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -41,11 +42,22 @@ void check_fleet(const Fleet& fleet, const std::string& source) {
           located(source, fmt::format("{}.end has a non-finite or huge coordinate ({}, {})", at, r.end_point.x, r.end_point.y)));
     if (!(std::isfinite(r.speed) && r.speed > 0))
       throw InputError(located(source, fmt::format("{}.speed must be a positive finite number, got {}", at, r.speed)));
+    // Route times length x scale / speed must stay finite and comparable: the solvers add and
+    // compare them in one number format (hgs: float sums with a relative tolerance).
+    if (r.speed < kMinSpeed || r.speed > kMaxSpeed)
+      throw InputError(located(source, fmt::format("{}.speed must be in [{:g}, {:g}] world units per second, got {}", at,
+                                                   kMinSpeed, kMaxSpeed, r.speed)));
     if (!(r.max_length > 0) || std::isnan(r.max_length))
       throw InputError(located(source, fmt::format("{}.max_length must be a positive number, got {}", at, r.max_length)));
     if (!r.name.empty() && !names.insert(r.name).second)
       throw InputError(located(source, fmt::format("{}.name \"{}\" is used by an earlier robot", at, r.name)));
   }
+  const auto [slow, fast] = std::minmax_element(fleet.robots.begin(), fleet.robots.end(),
+                                                [](const Robot& a, const Robot& b) { return a.speed < b.speed; });
+  if (fast->speed > kMaxSpeedRatio * slow->speed)
+    throw InputError(located(
+        source, fmt::format("robots[{}].speed {} and robots[{}].speed {} differ by more than a factor {:g}",
+                            slow - fleet.robots.begin(), slow->speed, fast - fleet.robots.begin(), fast->speed, kMaxSpeedRatio)));
 }
 
 namespace {

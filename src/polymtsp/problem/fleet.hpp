@@ -24,6 +24,13 @@ enum class EndKind {
   Point,  ///< the route ends at `Robot::end_point`
 };
 
+/// Limits on speeds (world units per second): every speed in [kMinSpeed, kMaxSpeed], and the
+/// fastest at most kMaxSpeedRatio times the slowest, so route times stay finite and the solvers'
+/// tolerances (relative to the fastest robot's times) stay above the rounding of the slowest's.
+inline constexpr double kMinSpeed = 1e-9;
+inline constexpr double kMaxSpeed = 1e9;
+inline constexpr double kMaxSpeedRatio = 1e3;
+
 struct Robot {
   std::string name;            ///< optional; plan.json `robot` is the name, else the robot's 0-based index
   std::optional<Point> start;  ///< map units, the input's own coordinates; none: the depot
@@ -41,7 +48,8 @@ struct Fleet {
   std::vector<Robot> robots;  ///< >= 1 robot
 };
 
-/// Checks every field (finite coordinates, speed finite > 0, max_length > 0, names unique).
+/// Checks every field (finite coordinates, speed in [kMinSpeed, kMaxSpeed] and within
+/// kMaxSpeedRatio of each other, max_length > 0, names unique).
 /// Throws InputError "WHERE: robots[2].speed must be a positive finite number, got -1", WHERE =
 /// `source` (omitted when empty).
 void check_fleet(const Fleet& fleet, const std::string& source);

@@ -171,4 +171,9 @@ inline constexpr int kDepotClearanceHalvings = 10;
 /// O(v log v) per tried clearance (a GEOS buffer); deterministic.
 Point center_depot(const mesh::Environment& env);
 
+/// A stated fleet must not outnumber the goals (every robot's route is planned with at least one
+/// goal by the solvers, as for k <= n). Throws InputError "the fleet has 3 robots, more than the 2
+/// goals ..."; a no-op without a fleet.
+void check_fleet_fits(const Problem& pr);
+
 }  // namespace polymtsp::problem

@@ -210,10 +210,14 @@ json page_data(const json& doc, const problem::PlanFile& plan, const ViewerMap* 
   return d;
 }
 
-// Text for inside <script> and HTML: "</" would end the script element early.
-std::string script_safe(std::string s) {
-  for (size_t p = s.find("</"); p != std::string::npos; p = s.find("</", p + 3)) s.replace(p, 2, "<\\/");
-  return s;
+// JSON text for inside <script>: every "<" becomes the JSON escape \u003c (a "<" can only stand
+// inside a JSON string), so neither "</script" nor "<!--<script" in a name or title can end or
+// re-open the script element.
+std::string script_safe(const std::string& s) {
+  std::string o;
+  o.reserve(s.size());
+  for (char c : s) o += c == '<' ? std::string("\\u003c") : std::string(1, c);
+  return o;
 }
 std::string html_escape(const std::string& s) {
   std::string o;

@@ -54,10 +54,13 @@ std::optional<Instance> Instance::build(const paths::Oracle& oracle, double scal
       ins.dist_[a * w + b] = ins.dist_[b * w + a] = static_cast<float>(dab);
     }
   }
-  double slowest = 1e300;
-  for (const RobotSpec& r : ins.fleet_) slowest = std::min(slowest, r.speed);
-  // Sums of up to n floats carry a relative error ~n x 6e-8; below this a change is noise.
-  ins.eps_ = 1e-9 * std::max(1.0, longest) * scale / slowest;
+  double fastest = 0;
+  for (const RobotSpec& r : ins.fleet_) fastest = std::max(fastest, r.speed);
+  // A change below eps is noise. Relative to the FASTEST robot's times: a tolerance from the
+  // slowest would swallow every move of the fast robots (reviewed: speeds 1e-7 and 1000 froze the
+  // search at its seed). problem::kMaxSpeedRatio (1e3) keeps the rounding of the slowest robot's double sums (~1e-16 n x 1e3)
+  // below it.
+  ins.eps_ = 1e-9 * std::max(1.0, longest) * scale / fastest;
 
   // Granular neighbour lists (Toth & Vigo 2003; Vidal 2022 §3.3): the nearest goals only.
   const int g = std::min(granularity, goals - 1);
