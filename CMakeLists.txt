@@ -86,6 +86,13 @@ if(POLYMTSP_SANITIZE)
   set(POLYMTSP_SANITIZE_LINK_FLAGS -fsanitize=address,undefined)
   add_compile_options(${POLYMTSP_SANITIZE_COMPILE_FLAGS})
   add_link_options(${POLYMTSP_SANITIZE_LINK_FLAGS})
+  # GCC 12's -Wmaybe-uninitialized reports false positives inside libstdc++ (std::function in
+  # std::regex, vector moves in std::optional) once ASan instruments the code; the warning stays
+  # visible but does not fail the sanitizer build. Release builds keep it an error.
+  if(POLYMTSP_WARNINGS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND polymtsp_warning_flags -Wno-error=maybe-uninitialized)
+    target_compile_options(polymtsp_warnings INTERFACE -Wno-error=maybe-uninitialized)
+  endif()
 endif()
 
 # One library module: a static library (position-independent: the Python module links them into
