@@ -529,4 +529,18 @@ TEST(Runner, FleetRunsRecordMaxTimeAndFeasibility) {
   EXPECT_NE(md.find("| lim | 1 | genius-fast | 1 | 0 % |"), std::string::npos) << md;
   EXPECT_NE(md.find("| f | 2 | genius-fast | 1 | 100 % |"), std::string::npos) << md;
   EXPECT_TRUE(fs::exists(t.path / "report" / "best_lim_k1.png"));
+
+  // The best run of a fleet problem is the one with the shortest longest route TIME, not L: a
+  // run of another solver with a smaller L but a larger max_time must not be shown as the best.
+  json other = lines.at("f|genius-fast|2|0");
+  other["key"] = "f|slowfleet|2|0";
+  other["solver"] = "slowfleet";
+  other["L"] = other["L"].get<double>() - 1;
+  other["max_time"] = other["max_time"].get<double>() + 1;
+  {
+    std::ofstream add(t.path / "out" / "runs.jsonl", std::ios::app);
+    add << other.dump() << "\n";
+  }
+  const std::string md2 = slurp(pb::write_report(ro).markdown_path);
+  EXPECT_NE(md2.find("**f k=2** (genius-fast, "), std::string::npos) << md2;
 }

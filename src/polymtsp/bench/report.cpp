@@ -176,9 +176,14 @@ Groups group_runs(const std::vector<Run>& runs, ReportSummary& sum) {
   return g;
 }
 
-// Whether run a is better than run b: feasible before over a battery limit (issue 14; runs
-// without a fleet are all feasible), then the smaller L.
-bool better(const Run& a, const Run& b) { return a.feasible != b.feasible ? a.feasible : a.L < b.L; }
+// Whether run a is better than run b by the planner's objective: feasible before over a battery
+// limit (issue 14; runs without a fleet are all feasible), then the shorter longest route time
+// (max_time is L for runs without a fleet), then the smaller L.
+bool better(const Run& a, const Run& b) {
+  if (a.feasible != b.feasible) return a.feasible;
+  if (a.max_time != b.max_time) return a.max_time < b.max_time;
+  return a.L < b.L;
+}
 
 // The best run by `better` (the first of equals; null when none).
 const Run* best_of(const RunList& v) {
@@ -200,7 +205,14 @@ const Run* best_run(const std::map<std::string, RunList>& cell) {
 // there is one).
 double lref(const Groups& g, const std::string& p, int k) {
   const Run* best = best_run(g.cell(p, k));
-  return best ? best->L : INFINITY;
+  if (!best) return INFINITY;
+  // With speeds that differ between robots the fastest plan need not have the shortest L: the
+  // reference is the smallest L among the runs as feasible as the best one.
+  double ref = best->L;
+  for (const auto& [s, v] : g.cell(p, k))
+    for (const Run* r : v)
+      if (r->feasible == best->feasible) ref = std::min(ref, r->L);
+  return ref;
 }
 
 std::string report_header(const ReportSummary& sum, const RunSet& rs) {
