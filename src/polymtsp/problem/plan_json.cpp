@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -288,6 +289,38 @@ void read_provenance(const PlanReader& rd, const nlohmann::json& j, PlanFile& pl
   if (plan.world_unit.empty()) rd.fail("world_unit", "a unit name", rd.field(j, "", "world_unit"));
 }
 
+// Whether a recorded value equals its recomputation from the other recorded numbers: JSON keeps
+// doubles to the last bit, so only the rounding of one division or max separates them.
+bool recorded_equal(double recorded, double recomputed) {
+  return std::abs(recorded - recomputed) <= 1e-9 * std::max(1.0, std::abs(recomputed));
+}
+
+// The plan-wide figures must follow from the tours (a hand-edited plan must not show a length,
+// time or feasibility its tours do not have): L is the longest tour, and from version 3 each
+// tour's time is its length over its speed, max_time the longest time, and feasible says whether
+// every tour is within its length_limit.
+void check_totals(const PlanReader& rd, const PlanFile& plan) {
+  double longest = 0, slowest = 0;
+  bool within = true;
+  for (size_t t = 0; t < plan.tours.size(); ++t) {
+    const PlanTour& tour = plan.tours[t];
+    longest = std::max(longest, tour.length);
+    slowest = std::max(slowest, tour.time);
+    if (tour.length_limit && tour.length > *tour.length_limit) within = false;
+    if (plan.format_version >= 3 && !recorded_equal(tour.time, tour.length / tour.speed))
+      throw InputError(fmt::format("{}: tours[{}].time {} is not its length {} over its speed {}", rd.source(), t, tour.time,
+                                   tour.length, tour.speed));
+  }
+  if (!recorded_equal(plan.max_length, longest))
+    throw InputError(fmt::format("{}: max_length {} is not the longest tour length {}", rd.source(), plan.max_length, longest));
+  if (plan.format_version < 3) return;
+  if (!recorded_equal(plan.max_time, slowest))
+    throw InputError(fmt::format("{}: max_time {} is not the longest tour time {}", rd.source(), plan.max_time, slowest));
+  if (plan.feasible != within)
+    throw InputError(fmt::format("{}: feasible is {}, but {}", rd.source(), plan.feasible ? "true" : "false",
+                                 within ? "every tour is within its length_limit" : "a tour is over its length_limit"));
+}
+
 }  // namespace
 
 PlanFile plan_from_json(const std::string& text, const std::string& source) {
@@ -335,6 +368,7 @@ PlanFile plan_from_json(const nlohmann::json& j, const std::string& source) {
     if (plan.format_version >= 2) read_tour_goals(rd, tours[t], where, tour, plan.format_version);
   }
   if (plan.format_version < 3) plan.max_time = plan.max_length;
+  check_totals(rd, plan);
   return plan;
 }
 
