@@ -107,8 +107,7 @@ Domain::Domain(Ring border, std::vector<Ring> holes, double scale) : scale_(scal
       if (!std::isfinite(p.x) || !std::isfinite(p.y))
         throw InputError(
             fmt::format("{} vertex {} has a non-finite coordinate ({}, {})", ring_name(static_cast<int>(k)), i, p.x, p.y));
-      // Coordinates beyond 1e15 lose all sub-unit precision and make squared lengths overflow.
-      if (std::abs(p.x) > 1e15 || std::abs(p.y) > 1e15)
+      if (!acceptable_coordinates(p))
         throw InputError(
             fmt::format("{} vertex {} has a coordinate beyond +-1e15 ({}, {})", ring_name(static_cast<int>(k)), i, p.x, p.y));
     }

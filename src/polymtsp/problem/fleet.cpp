@@ -19,13 +19,6 @@ std::string located(const std::string& source, const std::string& msg) {
   return source.empty() ? msg : fmt::format("{}: {}", source, msg);
 }
 
-// Coordinates beyond this are refused as for cities (check_cities in problem.cpp).
-constexpr double kHugeCoordinate = 1e15;
-
-bool good_point(Point p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::abs(p.x) <= kHugeCoordinate && std::abs(p.y) <= kHugeCoordinate;
-}
-
 }  // namespace
 
 void check_fleet(const Fleet& fleet, const std::string& source) {
@@ -34,10 +27,10 @@ void check_fleet(const Fleet& fleet, const std::string& source) {
   for (size_t i = 0; i < fleet.robots.size(); ++i) {
     const Robot& r = fleet.robots[i];
     const std::string at = fmt::format("robots[{}]", i);
-    if (r.start && !good_point(*r.start))
+    if (r.start && !geometry::acceptable_coordinates(*r.start))
       throw InputError(
           located(source, fmt::format("{}.start has a non-finite or huge coordinate ({}, {})", at, r.start->x, r.start->y)));
-    if (r.end == EndKind::Point && !good_point(r.end_point))
+    if (r.end == EndKind::Point && !geometry::acceptable_coordinates(r.end_point))
       throw InputError(
           located(source, fmt::format("{}.end has a non-finite or huge coordinate ({}, {})", at, r.end_point.x, r.end_point.y)));
     if (!(std::isfinite(r.speed) && r.speed > 0))
@@ -186,7 +179,7 @@ std::vector<Point> point_list(const std::string& text, const std::string& name) 
     const auto xy = split(items[i], ',');
     if (xy.size() != 2) throw InputError(fmt::format("{} must be x,y, got '{}'", what, items[i]));
     const Point p{number(xy[0], what), number(xy[1], what)};
-    if (!good_point(p)) throw InputError(fmt::format("{} has a huge coordinate ({}, {})", what, p.x, p.y));
+    if (!geometry::acceptable_coordinates(p)) throw InputError(fmt::format("{} has a huge coordinate ({}, {})", what, p.x, p.y));
     pts.push_back(p);
   }
   return pts;

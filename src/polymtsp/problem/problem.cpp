@@ -213,8 +213,7 @@ namespace {
 void check_cities(const ProblemInput& in) {
   const auto& cities = in.cities;
   for (size_t i = 0; i < cities.size(); ++i)
-    if (!std::isfinite(cities[i].x) || !std::isfinite(cities[i].y) || std::abs(cities[i].x) > 1e15 ||
-        std::abs(cities[i].y) > 1e15) {
+    if (!geometry::acceptable_coordinates(cities[i])) {
       const Point at = cities[i] + in.origin;  // as the user wrote it
       throw InputError(fmt::format("{} has a non-finite or huge coordinate ({}, {})", city_name(in, i), at.x, at.y));
     }
