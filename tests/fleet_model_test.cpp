@@ -13,6 +13,7 @@
 #include "polymtsp/problem/plan_json.hpp"
 #include "polymtsp/problem/problem.hpp"
 #include "polymtsp/problem/solution.hpp"
+#include "polymtsp/viz/plan_scene.hpp"
 
 using namespace polymtsp;
 using geometry::Point;
@@ -298,6 +299,11 @@ TEST(FleetPlanJson, Version3RoundTripsTheFleetFields) {
   ASSERT_TRUE(back.tours[0].end.has_value());
   EXPECT_EQ(back.tours[0].end->y, 9.5);
   EXPECT_FALSE(back.tours[1].end.has_value());
+  // Pictures name the robots as messages do: by number, and by name when the fleet gives one.
+  const viz::Scene sc = viz::plan_scene(pr, s, "t");
+  ASSERT_EQ(sc.tour_labels.size(), 2u);
+  EXPECT_EQ(sc.tour_labels[0].rfind("robot 1 (alpha): ", 0), 0u) << sc.tour_labels[0];
+  EXPECT_EQ(sc.tour_labels[1].rfind("robot 2: ", 0), 0u) << sc.tour_labels[1];
   EXPECT_DOUBLE_EQ(back.tours[0].time, s.tours[0].time);
   EXPECT_EQ(back.tours[0].speed, 2.0);
   EXPECT_EQ(*back.tours[1].length_limit, 1000);

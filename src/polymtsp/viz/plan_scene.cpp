@@ -19,7 +19,10 @@ Scene plan_scene(const problem::Problem& pr, const problem::Solution& s, const s
     sc.tours.push_back(s.tours[i].path);
     auto& goals = sc.tour_goals.emplace_back();
     for (int c : s.tours[i].cities) goals.push_back(pr.oracle_points()[c]);
-    sc.tour_labels.push_back(fmt::format("robot {}: {:.2f} ({} cities)", i + 1, s.tours[i].length, s.tours[i].cities.size()));
+    // Named as messages name it (problem::Problem::robot_label), so a named fleet reads alike in
+    // pictures, errors and the viewer.
+    sc.tour_labels.push_back(
+        fmt::format("{}: {:.2f} ({} cities)", pr.robot_label(static_cast<int>(i)), s.tours[i].length, s.tours[i].cities.size()));
   }
   if (pr.fleet_is_special() && pr.fleet().size() == s.tours.size()) {
     for (const solvers::RobotSpec& r : pr.fleet()) {
