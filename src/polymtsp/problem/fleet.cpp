@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string_view>
@@ -17,6 +18,23 @@ namespace {
 
 std::string located(const std::string& source, const std::string& msg) {
   return source.empty() ? msg : fmt::format("{}: {}", source, msg);
+}
+
+// The speed limits (kMinSpeed..kMaxSpeed, a factor kMaxSpeedRatio between robots), with each
+// speed named by `name(i)` as the user stated it (a fleet file's field or a --speeds value).
+// Route times length x scale / speed must stay finite and comparable: the solvers add and
+// compare them in one number format (hgs: float sums with a relative tolerance).
+void check_speed_limits(const std::vector<double>& speeds, const std::function<std::string(size_t)>& name,
+                        const std::string& source) {
+  for (size_t i = 0; i < speeds.size(); ++i)
+    if (speeds[i] < kMinSpeed || speeds[i] > kMaxSpeed)
+      throw InputError(located(source, fmt::format("{} must be in [{:g}, {:g}] world units per second, got {}", name(i),
+                                                   kMinSpeed, kMaxSpeed, speeds[i])));
+  const auto [slow, fast] = std::minmax_element(speeds.begin(), speeds.end());
+  if (*fast > kMaxSpeedRatio * *slow)
+    throw InputError(
+        located(source, fmt::format("{} ({}) and {} ({}) differ by more than a factor {:g}", name(slow - speeds.begin()), *slow,
+                                    name(fast - speeds.begin()), *fast, kMaxSpeedRatio)));
 }
 
 }  // namespace
@@ -35,22 +53,15 @@ void check_fleet(const Fleet& fleet, const std::string& source) {
           located(source, fmt::format("{}.end has a non-finite or huge coordinate ({}, {})", at, r.end_point.x, r.end_point.y)));
     if (!(std::isfinite(r.speed) && r.speed > 0))
       throw InputError(located(source, fmt::format("{}.speed must be a positive finite number, got {}", at, r.speed)));
-    // Route times length x scale / speed must stay finite and comparable: the solvers add and
-    // compare them in one number format (hgs: float sums with a relative tolerance).
-    if (r.speed < kMinSpeed || r.speed > kMaxSpeed)
-      throw InputError(located(source, fmt::format("{}.speed must be in [{:g}, {:g}] world units per second, got {}", at,
-                                                   kMinSpeed, kMaxSpeed, r.speed)));
     if (!(r.max_length > 0) || std::isnan(r.max_length))
       throw InputError(located(source, fmt::format("{}.max_length must be a positive number, got {}", at, r.max_length)));
     if (!r.name.empty() && !names.insert(r.name).second)
       throw InputError(located(source, fmt::format("{}.name \"{}\" is used by an earlier robot", at, r.name)));
   }
-  const auto [slow, fast] = std::minmax_element(fleet.robots.begin(), fleet.robots.end(),
-                                                [](const Robot& a, const Robot& b) { return a.speed < b.speed; });
-  if (fast->speed > kMaxSpeedRatio * slow->speed)
-    throw InputError(located(
-        source, fmt::format("robots[{}].speed {} and robots[{}].speed {} differ by more than a factor {:g}",
-                            slow - fleet.robots.begin(), slow->speed, fast - fleet.robots.begin(), fast->speed, kMaxSpeedRatio)));
+  std::vector<double> speeds;
+  for (const Robot& r : fleet.robots) speeds.push_back(r.speed);
+  check_speed_limits(
+      speeds, [](size_t i) { return fmt::format("robots[{}].speed", i); }, source);
 }
 
 namespace {
@@ -239,6 +250,10 @@ Fleet fleet_from_lists(const FleetLists& l) {
       if (!(v > 0)) throw InputError(fmt::format("{} must be a positive number, got {}", what, vs[i]));
       f.robots[i].speed = v;
     }
+    std::vector<double> speeds;
+    for (const Robot& r : f.robots) speeds.push_back(r.speed);
+    check_speed_limits(
+        speeds, [&](size_t i) { return fmt::format("{}speeds value {}", l.prefix, i + 1); }, "");
   }
   return f;
 }
