@@ -168,6 +168,7 @@ polymtsp_module(polymtsp_solvers
           src/polymtsp/solvers/hgs/moves/two_opt.cpp src/polymtsp/solvers/hgs/local_search.cpp
           src/polymtsp/solvers/hgs/individual.cpp src/polymtsp/solvers/hgs/population.cpp
           src/polymtsp/solvers/hgs/crossover.cpp src/polymtsp/solvers/hgs/genetic.cpp src/polymtsp/solvers/hgs/hgs_solver.cpp
+          src/polymtsp/solvers/hgs/fallback.cpp
   DEPS polymtsp_problem)
 
 polymtsp_module(polymtsp_plan

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "polymtsp/paths/oracle.hpp"
+#include "polymtsp/solvers/hgs/fallback.hpp"
 #include "polymtsp/solvers/hgs/hgs_solver.hpp"
 #include "polymtsp/solvers/hgs/moves/moves.hpp"
 #include "polymtsp/solvers/hgs/split.hpp"
@@ -240,4 +241,46 @@ TEST(HgsSolver, HonoursATimeLimitAt3000Goals) {
   std::iota(all.begin(), all.end(), 1);
   EXPECT_EQ(seen, all);
   EXPECT_LT(took, 2.0 * 1.05 + 0.05 + 1.0) << "generous slack for a loaded machine; the benchmark measures the 5 %";
+}
+
+TEST(HgsFallback, HilbertIndexIsABijectionOnASmallGrid) {
+  // The order-16 curve restricted to the 4 x 4 corner square visits its 16 cells first, each once.
+  std::vector<uint64_t> seen;
+  for (uint32_t x = 0; x < 4; ++x)
+    for (uint32_t y = 0; y < 4; ++y) seen.push_back(hilbert_index(x, y));
+  std::sort(seen.begin(), seen.end());
+  for (uint64_t i = 0; i < 16; ++i) EXPECT_EQ(seen[i], i);
+  // Consecutive cells along the curve are grid neighbours.
+  std::vector<std::pair<uint32_t, uint32_t>> at(16);
+  for (uint32_t x = 0; x < 4; ++x)
+    for (uint32_t y = 0; y < 4; ++y) at[hilbert_index(x, y)] = {x, y};
+  for (size_t i = 1; i < 16; ++i)
+    EXPECT_EQ(std::abs(int(at[i].first) - int(at[i - 1].first)) + std::abs(int(at[i].second) - int(at[i - 1].second)), 1);
+}
+
+TEST(HgsFallback, OutOfTimeBeforeTheMatrixGivesShortBalancedRuns) {
+  const int goals = 2000, k = 4;
+  const paths::EuclideanOracle o = random_oracle(goals, 0, 21);
+  const SolveResult res = run_hgs(o, goals, nullptr, k, 1, HgsParams{}, 0.0);  // expired before the matrix
+  EXPECT_EQ(res.status, SolveStatus::TimeLimit);
+  ASSERT_EQ(res.tours.size(), static_cast<size_t>(k));
+  EXPECT_EQ(res.tours, space_filling_runs(o, goals, k));
+  std::vector<int> seen;
+  const RobotSpec depot_robot = uniform_fleet(1)[0];
+  double longest = 0, id_order_longest = 0;
+  for (int r = 0; r < k; ++r) {
+    const auto& t = res.tours[static_cast<size_t>(r)];
+    seen.insert(seen.end(), t.begin(), t.end());
+    longest = std::max(longest, route_time(o, 1.0, depot_robot, t));
+    std::vector<int> ids(goals / k);
+    std::iota(ids.begin(), ids.end(), 1 + r * (goals / k));
+    id_order_longest = std::max(id_order_longest, route_time(o, 1.0, depot_robot, ids));
+  }
+  std::sort(seen.begin(), seen.end());
+  std::vector<int> all(goals);
+  std::iota(all.begin(), all.end(), 1);
+  EXPECT_EQ(seen, all) << "every goal once";
+  // Random points in a 100 x 100 square: a run of 500 goals in id order is ~500 x 52 long; a
+  // space-filling tour of all 2000 is ~0.92 sqrt(2000 x 10^4) ~ 4100 (so ~1000 + the way out per run).
+  EXPECT_LT(longest, 0.1 * id_order_longest) << longest << " vs id order " << id_order_longest;
 }

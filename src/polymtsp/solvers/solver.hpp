@@ -30,6 +30,8 @@ class StopCondition {
       : start_(std::chrono::steady_clock::now()), limit_(seconds), cancel_(cancel) {}
   double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
   bool expired() const { return (cancel_ && cancel_->load(std::memory_order_relaxed)) || elapsed() >= limit_; }
+  /// The budget, s (infinity: none); lets an anytime solver plan its phases.
+  double limit() const { return limit_; }
 
  private:
   std::chrono::steady_clock::time_point start_;

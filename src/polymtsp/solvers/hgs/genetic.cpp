@@ -76,7 +76,9 @@ void Genetic::consider(const Individual& ind) {
 }
 
 bool Genetic::initial_population() {
+  const double until = params_.initial_share * stop_.limit();  // infinite without a time limit
   for (int i = 0; i < params_.initial; ++i) {
+    if (population_.size() >= 2 && stop_.elapsed() > until) break;
     Individual ind = educate(nearest_neighbour_tour(i == 0 && !best_ ? 0.0 : params_.init_noise));
     consider(ind);
     population_.add(std::move(ind));

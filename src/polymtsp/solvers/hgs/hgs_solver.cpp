@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "polymtsp/solvers/hgs/fallback.hpp"
 #include "polymtsp/solvers/hgs/genetic.hpp"
 
 namespace polymtsp::solvers::hgs {
@@ -25,6 +26,14 @@ std::vector<ParamSpec> param_specs(const HgsParams& d) {
        d.initial,
        "individuals",
        "individuals built from constructed tours at the start and at each restart",
+       {}},
+      {"initial_share",
+       ParamType::Real,
+       0,
+       1,
+       d.initial_share,
+       "",
+       "under a time limit, stop building the initial population after this fraction of it",
        {}},
       {"generation",
        ParamType::Integer,
@@ -81,6 +90,7 @@ HgsParams params_from(const ParamValues& v) {
   p.population = v.integer("population");
   p.generation = v.integer("generation");
   p.initial = v.integer("initial");
+  p.initial_share = v.real("initial_share");
   p.elite = v.integer("elite");
   p.close = v.integer("close");
   p.granularity = v.integer("granularity");
@@ -94,16 +104,6 @@ HgsParams params_from(const ParamValues& v) {
   return p;
 }
 
-namespace {
-
-std::vector<std::vector<int>> id_order_runs(int goals, int k) {
-  std::vector<std::vector<int>> tours(static_cast<size_t>(k));
-  for (int g = 1; g <= goals; ++g) tours[static_cast<size_t>(static_cast<long long>(g - 1) * k / goals)].push_back(g);
-  return tours;
-}
-
-}  // namespace
-
 SolveResult solve(const SolverContext& ctx, const HgsParams& params) {
   const int n = goal_count(ctx);
   check_robots(ctx.robots, n);
@@ -112,7 +112,7 @@ SolveResult solve(const SolverContext& ctx, const HgsParams& params) {
       Instance::build(ctx.oracle, ctx.scale, n, fleet_of(ctx), params.granularity, params.penalty, ctx.stop);
   if (!ins) {
     res.status = SolveStatus::TimeLimit;
-    res.tours = id_order_runs(n, ctx.robots);
+    res.tours = space_filling_runs(ctx.oracle, n, ctx.robots);
     return res;
   }
   Genetic ga(*ins, params, ctx.seed, ctx.stop, ctx.observer);

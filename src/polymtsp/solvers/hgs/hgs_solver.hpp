@@ -12,8 +12,8 @@ std::vector<ParamSpec> param_specs(const HgsParams& d);
 HgsParams params_from(const ParamValues& values);
 
 /// Runs HGS on the context's goals and fleet. Deterministic per seed and parameters when no
-/// time limit cuts it short. Out of time before the distance matrix exists: the goals in id order
-/// cut into k equal runs (a valid plan; status time_limit).
+/// time limit cuts it short. Out of time before the distance matrix exists: the goals along a
+/// space-filling curve cut into k runs (fallback.hpp; a valid plan; status time_limit).
 SolveResult solve(const SolverContext& ctx, const HgsParams& params);
 
 }  // namespace polymtsp::solvers::hgs

@@ -18,6 +18,11 @@ struct HgsParams {
   /// population then grows by offspring. Fewer than mu gets offspring going sooner, which is
   /// what a short time budget needs.
   int initial = 10;
+  /// Under a time limit, the initial population stops growing (at >= 2 members) once this
+  /// fraction of the limit is spent, so that a short budget goes to offspring (measured at 1 s on
+  /// lin318, k = 3: 10 constructed individuals took about half the budget). In [0, 1]; no effect
+  /// without a time limit (the iteration budget stays deterministic).
+  double initial_share = 0.15;
   /// Generation size lambda: offspring added before survivor selection cuts back to mu,
   /// individuals, >= 1.
   int generation = 20;
@@ -43,8 +48,10 @@ struct HgsParams {
   int pair_acceptance = 0;
   /// Seed the population with this registry solver's solution (issue 15 item 1): "none",
   /// "som-cc" or "som-cc+genius" (both take the fleet); only up to `seed_max_goals` goals. The seed is educated like any
-  /// individual, so the result is never worse than the seed.
-  std::string seed_solver = "som-cc";
+  /// individual, so the result is never worse than the seed. som-cc+genius by default: on set S
+  /// at 1 s (one seed each, docs/RESULTS.md) it lowered hgs's mean gap (0.99 % with som-cc, 0.86 %)
+  /// and costs 0.01-0.6 s up to n = 318.
+  std::string seed_solver = "som-cc+genius";
   /// See seed_solver, goals. The limit keeps GENIUS's quadratic memory and its unpolled phases
   /// (until the fleet solvers' time-limit fix lands) away from large instances.
   int seed_max_goals = 500;
