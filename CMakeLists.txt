@@ -165,7 +165,8 @@ polymtsp_module(polymtsp_solvers
           src/polymtsp/solvers/hgs/instance.cpp src/polymtsp/solvers/hgs/split.cpp src/polymtsp/solvers/hgs/routes.cpp
           src/polymtsp/solvers/hgs/moves/relocate.cpp src/polymtsp/solvers/hgs/moves/swap.cpp
           src/polymtsp/solvers/hgs/moves/two_opt_star.cpp src/polymtsp/solvers/hgs/moves/or_opt.cpp
-          src/polymtsp/solvers/hgs/moves/two_opt.cpp src/polymtsp/solvers/hgs/local_search.cpp
+          src/polymtsp/solvers/hgs/moves/two_opt.cpp src/polymtsp/solvers/hgs/moves/cross_exchange.cpp
+          src/polymtsp/solvers/hgs/local_search.cpp
           src/polymtsp/solvers/hgs/individual.cpp src/polymtsp/solvers/hgs/population.cpp
           src/polymtsp/solvers/hgs/crossover.cpp src/polymtsp/solvers/hgs/genetic.cpp src/polymtsp/solvers/hgs/hgs_solver.cpp
           src/polymtsp/solvers/hgs/fallback.cpp

@@ -146,7 +146,7 @@ struct MoveCheck {
 
 TEST(HgsMoves, EvaluationEqualsRecomputedLengths) {
   MoveCheck t;
-  int checked[5] = {0, 0, 0, 0, 0};
+  int checked[6] = {0, 0, 0, 0, 0, 0};
   for (int trial = 0; trial < 400; ++trial) {
     const Routes s = t.random_routes();
     const int a = t.pick(0, 2), b = (a + t.pick(1, 3)) % 4;  // b != a, possibly the empty route
@@ -157,6 +157,10 @@ TEST(HgsMoves, EvaluationEqualsRecomputedLengths) {
       if (nb >= 1) t.check(s, Swap{a, t.pick(0, na - 1), b, t.pick(0, nb - 1)}, a, b), ++checked[1];
     }
     t.check(s, TwoOptStar{a, t.pick(-1, na - 1), b, t.pick(-1, nb - 1)}, a, b), ++checked[2];
+    if (na >= 1 && nb >= 1) {
+      const int ca = t.pick(1, std::min(3, na)), cb = t.pick(1, std::min(3, nb));
+      t.check(s, CrossExchange{a, t.pick(0, na - ca), ca, b, t.pick(0, nb - cb), cb}, a, b), ++checked[5];
+    }
     if (na >= 2) {
       const int c = t.pick(1, std::min(3, na - 1)), i = t.pick(0, na - c);
       std::vector<int> js;

@@ -80,6 +80,14 @@ std::vector<ParamSpec> param_specs(const HgsParams& d) {
        "solver whose solution seeds the population",
        {"none", "som-cc", "som-cc+genius"}},
       {"seed_max_goals", ParamType::Integer, 0, kMax, d.seed_max_goals, "goals", "seed only up to this many goals", {}},
+      {"cross_exchange",
+       ParamType::Integer,
+       0,
+       1,
+       d.cross_exchange,
+       "",
+       "1: also exchange segments of up to 3 goals between two routes",
+       {}},
       {"focus", ParamType::Integer, 0, 2, d.focus, "", "1: relocate the longest route's goals to every position", {}},
   };
 }
@@ -98,6 +106,7 @@ HgsParams params_from(const ParamValues& v) {
   p.penalty = v.real("penalty");
   p.init_noise = v.real("init_noise");
   p.focus = v.integer("focus");
+  p.cross_exchange = v.integer("cross_exchange");
   p.seed_max_goals = v.integer("seed_max_goals");
   p.seed_solver = v.choice("seed_solver");
   p.pair_acceptance = v.integer("pair_acceptance");

@@ -48,6 +48,11 @@ bool LocalSearch::other_route_moves(Routes& s, int u, int v) {
         if (try_move(s, a, b, Relocate{a, pu, c, b, j, rev})) return true;
       }
   if (try_move(s, a, b, Swap{a, pu, b, pv})) return true;
+  // Cross-exchange putting u's segment right after v (b's segment after v goes to u's place).
+  if (params_.cross_exchange)
+    for (int ca = 1; ca <= 3 && pu + ca <= s.size(a); ++ca)
+      for (int cb = 1; cb <= 3 && pv + 1 + cb <= s.size(b); ++cb)
+        if ((ca > 1 || cb > 1) && try_move(s, a, b, CrossExchange{a, pu, ca, b, pv + 1, cb})) return true;
   if (try_move(s, a, b, TwoOptStar{a, pu, b, pv - 1})) return true;
   return try_move(s, a, b, TwoOptStar{a, pu - 1, b, pv});
 }

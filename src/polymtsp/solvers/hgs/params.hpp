@@ -58,6 +58,9 @@ struct HgsParams {
   /// 1: after each granular descent, try every relocation of the longest route's goals into
   /// every position of the other routes (focus on the longest route); 0: granular moves only.
   int focus = 1;
+  /// 1: the granular search also tries cross-exchanges of segments of up to 3 goals between two
+  /// routes (moves/cross_exchange.cpp), 0: not.
+  int cross_exchange = 0;
 };
 
 }  // namespace polymtsp::solvers::hgs

@@ -28,6 +28,15 @@ struct Swap {
 Lengths evaluate(const Routes& s, const Swap& m);
 void apply(Routes& s, const Swap& m);
 
+/// Cross-exchange (Taillard et al. 1997): the `ca` goals at positions i..i+ca-1 of route a and
+/// the `cb` goals at positions j..j+cb-1 of route b != a trade places, each keeping its
+/// orientation; ca, cb in 1..3 (1 and 1 is Swap).
+struct CrossExchange {
+  int a, i, ca, b, j, cb;
+};
+Lengths evaluate(const Routes& s, const CrossExchange& m);
+void apply(Routes& s, const CrossExchange& m);
+
 /// 2-opt* (Potvin & Rousseau 1995): route a is cut after position i, route b after position j
 /// (-1: after the start) and the tails are exchanged; each route keeps its own start and end.
 struct TwoOptStar {
