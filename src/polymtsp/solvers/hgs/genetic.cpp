@@ -1,6 +1,7 @@
 #include "polymtsp/solvers/hgs/genetic.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "polymtsp/solvers/hgs/crossover.hpp"
@@ -76,7 +77,8 @@ void Genetic::consider(const Individual& ind) {
 }
 
 bool Genetic::initial_population() {
-  const double until = params_.initial_share * stop_.limit();  // infinite without a time limit
+  // Each (re)start's constructions get at most initial_share of the limit (infinite without one).
+  const double until = std::isinf(stop_.limit()) ? stop_.limit() : stop_.elapsed() + params_.initial_share * stop_.limit();
   for (int i = 0; i < params_.initial; ++i) {
     if (population_.size() >= 2 && stop_.elapsed() > until) break;
     Individual ind = educate(nearest_neighbour_tour(i == 0 && !best_ ? 0.0 : params_.init_noise));

@@ -18,8 +18,8 @@ struct HgsParams {
   /// population then grows by offspring. Fewer than mu gets offspring going sooner, which is
   /// what a short time budget needs.
   int initial = 10;
-  /// Under a time limit, the initial population stops growing (at >= 2 members) once this
-  /// fraction of the limit is spent, so that a short budget goes to offspring (measured at 1 s on
+  /// Under a time limit, the initial population (and each restart's) stops growing (at >= 2
+  /// members) once its constructions have taken this fraction of the limit, so that a short budget goes to offspring (measured at 1 s on
   /// lin318, k = 3: 10 constructed individuals took about half the budget). In [0, 1]; no effect
   /// without a time limit (the iteration budget stays deterministic).
   double initial_share = 0.15;
