@@ -190,6 +190,9 @@ void GeodesicOracle::build_graph(int threads) {
         ex[t]->record_cones(&cones[u]);
         expand_edges(P, *ex[t], cities_, *city_cells_, u, [&](int w, double len) { out.emplace_back(w, len); });
         std::sort(out.begin(), out.end());  // deterministic order whatever the thread schedule
+        // Reflex targets (expanded by Dijkstra) first, then the sinks.
+        std::stable_partition(out.begin(), out.end(),
+                              [&](const std::pair<int, double>& e) { return e.first < V_ && P.is_reflex(e.first); });
         ex[t]->record_cones(nullptr);
       },
       [&](int done) { tick(done); });
@@ -197,7 +200,13 @@ void GeodesicOracle::build_graph(int threads) {
   vis_index_ = std::make_unique<VisibilityIndex>(P.cell_count(), node_points_, cones);
   stats_.cone_entries = static_cast<long long>(vis_index_->entries());
   adj_start_.assign(N_ + 1, 0);
-  for (int u = 0; u < N_; ++u) adj_start_[u + 1] = adj_start_[u] + static_cast<int>(adj[u].size());
+  adj_relay_end_.assign(N_, 0);
+  for (int u = 0; u < N_; ++u) {
+    adj_start_[u + 1] = adj_start_[u] + static_cast<int>(adj[u].size());
+    adj_relay_end_[u] = adj_start_[u] + static_cast<int>(std::count_if(adj[u].begin(), adj[u].end(), [&](const auto& e) {
+                          return e.first < V_ && P.is_reflex(e.first);
+                        }));
+  }
   adj_to_.resize(adj_start_[N_]);
   adj_len_.resize(adj_start_[N_]);
   for (int u = 0; u < N_; ++u)
@@ -208,39 +217,96 @@ void GeodesicOracle::build_graph(int threads) {
   stats_.edges = adj_start_[N_];
 }
 
+// Min-heap of graph nodes keyed by tentative distance, with decrease-key: each node is in it at
+// most once, so a Dijkstra run pops every reached reflex vertex exactly once (a heap with lazy
+// deletion popped each about five times on the grid maps of scripts/make_large_map.py). 4-ary:
+// fewer levels than binary for the same comparisons per level.
+struct GeodesicOracle::DijkstraScratch {
+  std::vector<std::pair<double, int>> heap;  // (key, node)
+  std::vector<int> pos;                      // node -> index in heap, -1 when not in it
+
+  void push_or_decrease(int node, double key) {
+    int i = pos[node];
+    if (i < 0) {
+      i = static_cast<int>(heap.size());
+      heap.emplace_back(key, node);
+    }
+    sift_up(i, key, node);
+  }
+  int pop() {
+    const int top = heap.front().second;
+    pos[top] = -1;
+    const std::pair<double, int> last = heap.back();
+    heap.pop_back();
+    if (!heap.empty()) sift_down(last);
+    return top;
+  }
+  bool empty() const { return heap.empty(); }
+
+ private:
+  void place(int i, double key, int node) {
+    heap[i] = {key, node};
+    pos[node] = i;
+  }
+  void sift_up(int i, double key, int node) {
+    while (i > 0) {
+      const int parent = (i - 1) / 4;
+      if (!(key < heap[parent].first)) break;
+      place(i, heap[parent].first, heap[parent].second);
+      i = parent;
+    }
+    place(i, key, node);
+  }
+  void sift_down(std::pair<double, int> x) {
+    const int n = static_cast<int>(heap.size());
+    int i = 0;
+    for (;;) {
+      const int first = 4 * i + 1;
+      if (first >= n) break;
+      int best = first;
+      const int end = std::min(first + 4, n);
+      for (int k = first + 1; k < end; ++k)
+        if (heap[k].first < heap[best].first) best = k;
+      if (!(heap[best].first < x.first)) break;
+      place(i, heap[best].first, heap[best].second);
+      i = best;
+    }
+    place(i, x.first, x.second);
+  }
+};
+
 void GeodesicOracle::dijkstra(int source, const std::vector<std::pair<int, double>>& source_adj, double* dist, int* pred,
-                              std::vector<std::pair<double, int>>& heap) const {
-  const auto& P = env_->partition();
+                              DijkstraScratch& scratch) const {
   std::fill(dist, dist + N_, kInf);
   std::fill(pred, pred + N_, -1);
   dist[source] = 0.0;
-  heap.clear();
-  auto relax = [&](int u, double du, int w, double len) {
+  if (scratch.pos.size() != static_cast<size_t>(N_)) scratch.pos.assign(N_, -1);
+  scratch.heap.clear();
+  // Only reflex vertices are expanded; cities and convex vertices are sinks. Each node's edges
+  // list its reflex targets first (adj_relay_end_), so the sinks need no test.
+  auto relax = [&](int u, double du, int w, double len, bool relay) {
     const double nd = du + len;
     if (nd < dist[w]) {
       dist[w] = nd;
       pred[w] = u;
-      // Only reflex vertices are expanded; cities and convex vertices are sinks.
-      if (w < V_ && P.is_reflex(w)) {
-        heap.emplace_back(nd, w);
-        std::push_heap(heap.begin(), heap.end(), std::greater<>());
-      }
+      if (relay) scratch.push_or_decrease(w, nd);
     }
   };
-  for (const auto& [w, len] : source_adj) relax(source, 0.0, w, len);
-  while (!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end(), std::greater<>());
-    const auto [d, u] = heap.back();
-    heap.pop_back();
-    if (d > dist[u]) continue;
-    for (int k = adj_start_[u]; k < adj_start_[u + 1]; ++k) relax(u, d, adj_to_[k], adj_len_[k]);
+  const auto& P = env_->partition();
+  for (const auto& [w, len] : source_adj) relax(source, 0.0, w, len, w < V_ && P.is_reflex(w));
+  while (!scratch.empty()) {
+    const int u = scratch.pop();
+    const double d = dist[u];
+    const int relay_end = adj_relay_end_[u];
+    for (int k = adj_start_[u]; k < relay_end; ++k) relax(u, d, adj_to_[k], adj_len_[k], true);
+    for (int k = relay_end; k < adj_start_[u + 1]; ++k) relax(u, d, adj_to_[k], adj_len_[k], false);
   }
 }
 
 void GeodesicOracle::build_fields(int threads) {
   dist_.assign(static_cast<size_t>(n_) * N_, kInf);
   pred_.assign(static_cast<size_t>(n_) * N_, -1);
-  std::vector<std::vector<std::pair<double, int>>> heaps(threads);
+  std::vector<DijkstraScratch> scratch(threads);
   ProgressTicker tick(progress_, PreprocessStage::DistanceFields, n_);
   parallel_for(
       n_, threads,
@@ -248,7 +314,7 @@ void GeodesicOracle::build_fields(int threads) {
         std::vector<std::pair<int, double>> src;
         const int u = V_ + c;
         for (int k = adj_start_[u]; k < adj_start_[u + 1]; ++k) src.emplace_back(adj_to_[k], adj_len_[k]);
-        dijkstra(u, src, &dist_[static_cast<size_t>(c) * N_], &pred_[static_cast<size_t>(c) * N_], heaps[t]);
+        dijkstra(u, src, &dist_[static_cast<size_t>(c) * N_], &pred_[static_cast<size_t>(c) * N_], scratch[t]);
       },
       [&](int done) { tick(done); });
   tick.finish();
@@ -464,8 +530,8 @@ const std::vector<double>& GeodesicOracle::vertex_row(int w) const {
   std::sort(src.begin(), src.end());
   std::vector<double> dist(N_);
   std::vector<int> pred(N_);
-  std::vector<std::pair<double, int>> heap;
-  dijkstra(w, src, dist.data(), pred.data(), heap);
+  DijkstraScratch scratch;
+  dijkstra(w, src, dist.data(), pred.data(), scratch);
   dist.resize(V_);  // vertex part only
   return rows_.emplace(w, std::move(dist)).first->second;
 }

@@ -88,8 +88,9 @@ class GeodesicOracle final : public Oracle {
   void build_graph(int threads);
   void build_fields(int threads);
   void build_move_bounds();
+  struct DijkstraScratch;
   void dijkstra(int source_node, const std::vector<std::pair<int, double>>& source_adj, double* dist, int* pred,
-                std::vector<std::pair<double, int>>& heap) const;
+                DijkstraScratch& scratch) const;
   const std::vector<double>& vertex_row(int w) const;  // lazily computed vertex-vertex distances (§4.4)
 
   const mesh::Environment* env_;
@@ -99,6 +100,7 @@ class GeodesicOracle final : public Oracle {
   std::vector<Point> node_points_;              // coordinates of graph nodes (vertices, then cities)
   std::unique_ptr<VisibilityIndex> vis_index_;  // cones of reflex vertices and cities, per cell
   std::vector<int> adj_start_;
+  std::vector<int> adj_relay_end_;  // per node: end of its reflex targets in adj_to_ (sinks follow)
   std::vector<int> adj_to_;
   std::vector<double> adj_len_;
   std::vector<double> dist_;  // n x N
