@@ -102,6 +102,22 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
+namespace {
+double exact_field_bytes(int vertices, int cities) {
+  return static_cast<double>(cities) * (static_cast<double>(vertices) + cities) * (sizeof(double) + sizeof(int));
+}
+}  // namespace
+
+FieldLayout field_layout(int vertices, int cities) {
+  return exact_field_bytes(vertices, cities) > kExactFieldBytes ? FieldLayout::Compact : FieldLayout::Exact;
+}
+
+double field_bytes(int vertices, int cities) {
+  if (field_layout(vertices, cities) == FieldLayout::Exact) return exact_field_bytes(vertices, cities);
+  const double n = cities, v = vertices;
+  return n * v * sizeof(float) + n * (n - 1) / 2 * sizeof(double) + n * (v + n) * sizeof(uint16_t);
+}
+
 double GraphEstimate::megabytes() const {
   return (edges * (sizeof(std::pair<int, double>) + sizeof(int) + sizeof(double)) +
           cones * (sizeof(ConeRecord) + VisibilityIndex::bytes_per_entry())) /
@@ -139,7 +155,8 @@ GraphEstimate estimate_graph(const mesh::Environment& env, const std::vector<Poi
   return est;
 }
 
-GeodesicOracle::GeodesicOracle(const mesh::Environment& env, std::vector<Point> cities, int threads, ProgressFn progress)
+GeodesicOracle::GeodesicOracle(const mesh::Environment& env, std::vector<Point> cities, int threads, ProgressFn progress,
+                               std::optional<FieldLayout> layout)
     : env_(&env), cities_(std::move(cities)), progress_(std::move(progress)) {
   V_ = env.partition().vertex_count();
   n_ = static_cast<int>(cities_.size());
@@ -153,7 +170,7 @@ GeodesicOracle::GeodesicOracle(const mesh::Environment& env, std::vector<Point> 
   build_graph(stats_.threads);
   stats_.visibility_seconds = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  build_fields(stats_.threads);
+  build_fields(stats_.threads, layout ? *layout : field_layout(V_, n_));
   stats_.fields_seconds = seconds_since(t0);
   for (int i = 1; i < n_; ++i)
     if (!std::isfinite(field(0, V_ + i)))
@@ -276,37 +293,89 @@ struct GeodesicOracle::DijkstraScratch {
 };
 
 void GeodesicOracle::dijkstra(int source, const std::vector<std::pair<int, double>>& source_adj, double* dist, int* pred,
-                              DijkstraScratch& scratch) const {
+                              DijkstraScratch& scratch, uint16_t* code) const {
   std::fill(dist, dist + N_, kInf);
   std::fill(pred, pred + N_, -1);
+  if (code) std::fill(code, code + N_, uint16_t{0xFFFF});
   dist[source] = 0.0;
   if (scratch.pos.size() != static_cast<size_t>(N_)) scratch.pos.assign(N_, -1);
   scratch.heap.clear();
   // Only reflex vertices are expanded; cities and convex vertices are sinks. Each node's edges
   // list its reflex targets first (adj_relay_end_), so the sinks need no test.
-  auto relax = [&](int u, double du, int w, double len, bool relay) {
+  // k: the edge's index (its in-list position is adj_in_pos_[k]); -1 for the source's edges.
+  auto relax = [&](int u, double du, int w, double len, bool relay, int k) {
     const double nd = du + len;
     if (nd < dist[w]) {
       dist[w] = nd;
       pred[w] = u;
+      if (code) code[w] = k < 0 ? PredRow::kSourceCode : adj_in_pos_[k];
       if (relay) scratch.push_or_decrease(w, nd);
     }
   };
   const auto& P = env_->partition();
-  for (const auto& [w, len] : source_adj) relax(source, 0.0, w, len, w < V_ && P.is_reflex(w));
+  for (const auto& [w, len] : source_adj) relax(source, 0.0, w, len, w < V_ && P.is_reflex(w), -1);
   while (!scratch.empty()) {
     const int u = scratch.pop();
     const double d = dist[u];
     const int relay_end = adj_relay_end_[u];
-    for (int k = adj_start_[u]; k < relay_end; ++k) relax(u, d, adj_to_[k], adj_len_[k], true);
-    for (int k = relay_end; k < adj_start_[u + 1]; ++k) relax(u, d, adj_to_[k], adj_len_[k], false);
+    for (int k = adj_start_[u]; k < relay_end; ++k) relax(u, d, adj_to_[k], adj_len_[k], true, k);
+    for (int k = relay_end; k < adj_start_[u + 1]; ++k) relax(u, d, adj_to_[k], adj_len_[k], false, k);
   }
 }
 
-void GeodesicOracle::build_fields(int threads) {
-  dist_.assign(static_cast<size_t>(n_) * N_, kInf);
-  pred_.assign(static_cast<size_t>(n_) * N_, -1);
-  std::vector<DijkstraScratch> scratch(threads);
+void GeodesicOracle::build_in_lists() {
+  // Every node's reflex in-neighbours in ascending order (edges out of cities are not listed: a
+  // field's own city is PredRow::kSourceCode), and each edge's position in its target's list.
+  in_start_.assign(N_ + 1, 0);
+  for (int u = 0; u < V_; ++u)
+    for (int k = adj_start_[u]; k < adj_start_[u + 1]; ++k) ++in_start_[adj_to_[k] + 1];
+  for (int w = 0; w < N_; ++w) in_start_[w + 1] += in_start_[w];
+  in_from_.resize(in_start_[N_]);
+  adj_in_pos_.assign(adj_to_.size(), 0);
+  std::vector<int> fill(in_start_.begin(), in_start_.end() - 1);
+  for (int u = 0; u < V_; ++u)
+    for (int k = adj_start_[u]; k < adj_start_[u + 1]; ++k) {
+      const int w = adj_to_[k];
+      adj_in_pos_[k] = static_cast<uint16_t>(fill[w] - in_start_[w]);
+      in_from_[fill[w]++] = u;
+    }
+}
+
+void GeodesicOracle::store_compact(int c, const double* dist, const uint16_t* code) {
+  float* row = &vdist_[static_cast<size_t>(c) * V_];
+  for (int w = 0; w < V_; ++w) row[w] = static_cast<float>(dist[w]);
+  // Field c holds the pairs (c, d > c), the ones city_distance reads (the smaller index's field).
+  double* tri = city_tri_.data() + static_cast<size_t>(c) * (2 * static_cast<size_t>(n_) - c - 1) / 2;
+  for (int d = c + 1; d < n_; ++d) tri[d - c - 1] = dist[V_ + d];
+  std::copy(code, code + N_, &pcode_[static_cast<size_t>(c) * N_]);
+}
+
+void GeodesicOracle::build_fields(int threads, FieldLayout layout) {
+  layout_ = layout;
+  if (layout_ == FieldLayout::Compact) {
+    int max_in = 0;
+    std::vector<int> in_degree(N_, 0);
+    for (int u = 0; u < V_; ++u)
+      for (int k = adj_start_[u]; k < adj_start_[u + 1]; ++k) max_in = std::max(max_in, ++in_degree[adj_to_[k]]);
+    if (max_in >= PredRow::kSourceCode) layout_ = FieldLayout::Exact;  // 16-bit codes cannot name them
+  }
+  const bool compact = layout_ == FieldLayout::Compact;
+  if (compact) {
+    build_in_lists();
+    vdist_.assign(static_cast<size_t>(n_) * V_, std::numeric_limits<float>::infinity());
+    city_tri_.assign(static_cast<size_t>(n_) * (n_ - 1) / 2, kInf);
+    pcode_.assign(static_cast<size_t>(n_) * N_, 0xFFFF);
+  } else {
+    dist_.assign(static_cast<size_t>(n_) * N_, kInf);
+    pred_.assign(static_cast<size_t>(n_) * N_, -1);
+  }
+  struct Work {
+    DijkstraScratch heap;
+    std::vector<double> dist;  // Compact: the run's doubles before storing
+    std::vector<int> pred;
+    std::vector<uint16_t> code;
+  };
+  std::vector<Work> work(threads);
   ProgressTicker tick(progress_, PreprocessStage::DistanceFields, n_);
   parallel_for(
       n_, threads,
@@ -314,10 +383,46 @@ void GeodesicOracle::build_fields(int threads) {
         std::vector<std::pair<int, double>> src;
         const int u = V_ + c;
         for (int k = adj_start_[u]; k < adj_start_[u + 1]; ++k) src.emplace_back(adj_to_[k], adj_len_[k]);
-        dijkstra(u, src, &dist_[static_cast<size_t>(c) * N_], &pred_[static_cast<size_t>(c) * N_], scratch[t]);
+        Work& wk = work[t];
+        if (!compact) {
+          dijkstra(u, src, &dist_[static_cast<size_t>(c) * N_], &pred_[static_cast<size_t>(c) * N_], wk.heap);
+          return;
+        }
+        wk.dist.resize(N_);
+        wk.pred.resize(N_);
+        wk.code.resize(N_);
+        dijkstra(u, src, wk.dist.data(), wk.pred.data(), wk.heap, wk.code.data());
+        store_compact(c, wk.dist.data(), wk.code.data());
       },
       [&](int done) { tick(done); });
   tick.finish();
+}
+
+GeodesicOracle::FieldRow GeodesicOracle::field_row(int c) const {
+  FieldRow r;
+  if (layout_ == FieldLayout::Exact) {
+    r.exact_ = &dist_[static_cast<size_t>(c) * N_];
+    return r;
+  }
+  r.vertex_ = &vdist_[static_cast<size_t>(c) * V_];
+  r.cities_ = city_tri_.data();
+  r.c_ = c;
+  r.V_ = V_;
+  r.n_ = n_;
+  return r;
+}
+
+GeodesicOracle::PredRow GeodesicOracle::pred_row(int c) const {
+  PredRow r;
+  if (layout_ == FieldLayout::Exact) {
+    r.exact_ = &pred_[static_cast<size_t>(c) * N_];
+    return r;
+  }
+  r.code_ = &pcode_[static_cast<size_t>(c) * N_];
+  r.in_start_ = in_start_.data();
+  r.in_from_ = in_from_.data();
+  r.source_ = V_ + c;
+  return r;
 }
 
 void GeodesicOracle::build_move_bounds() {
@@ -352,7 +457,7 @@ std::vector<Point> GeodesicOracle::city_path(int i, int j) const {
   const bool flip = i > j;
   if (flip) std::swap(i, j);
   std::vector<Point> out;
-  const int* pred = &pred_[static_cast<size_t>(i) * N_];
+  const PredRow pred = pred_row(i);
   const auto& P = env_->partition();
   for (int u = V_ + j; u >= 0; u = pred[u]) out.push_back(u < V_ ? P.point(u) : cities_[u - V_]);
   // `out` runs from j back to i.
@@ -372,8 +477,8 @@ thread_local std::vector<int> tl_chain;
 
 double GeodesicOracle::approx_node_city_path(const Node& v, int c, bool refine, std::vector<Point>* path) const {
   const auto& P = env_->partition();
-  const double* D = &dist_[static_cast<size_t>(c) * N_];
-  const int* pred = &pred_[static_cast<size_t>(c) * N_];
+  const FieldRow D = field_row(c);
+  const PredRow pred = pred_row(c);
   const int target = V_ + c;
   // Full refinement tests the city first; when the node sees it, the refined path is the
   // straight segment whatever w is, so the vertex search and the chain can be skipped.
@@ -564,17 +669,54 @@ double GeodesicOracle::point_city_distance(Point p, int c) const {
     }
   }
   if (!ex) ex = std::make_unique<VisibilityExpander>(*env_, cities_, *city_cells_);
-  const double* D = &dist_[static_cast<size_t>(c) * N_];
+  const FieldRow D = field_row(c);
   double best = kInf;
+  const bool exact = layout_ == FieldLayout::Exact;
+  thread_local std::vector<std::pair<double, int>> near;  // Compact: (float-based sum, vertex)
+  near.clear();
   // The first segment of a shortest path from p ends at a visible vertex or at c itself.
   ex->from_point(
-      p, cell, -1, [&](int w) { best = std::min(best, distance(p, P.point(w)) + D[w]); },
+      p, cell, -1,
+      [&](int w) {
+        const double sum = distance(p, P.point(w)) + D[w];
+        if (exact)
+          best = std::min(best, sum);
+        else
+          near.emplace_back(sum, w);
+      },
       [&](int d) {
         if (d == c) best = std::min(best, distance(p, cities_[c]));
       });
-  std::lock_guard<std::mutex> lock(pool_mutex_);
-  pool_.push_back(std::move(ex));
+  {
+    std::lock_guard<std::mutex> lock(pool_mutex_);
+    pool_.push_back(std::move(ex));
+  }
+  if (exact) return best;
+  // Compact: a float field value is within 2^-24 relative of the exact one, so the exact minimum
+  // is among the sums within 2^-20 of the float-based minimum; those are recomputed exactly.
+  double cut = best;
+  for (const auto& [sum, w] : near) cut = std::min(cut, sum);
+  cut *= 1.0 + 0x1p-20;
+  for (const auto& [sum, w] : near)
+    if (sum <= cut) best = std::min(best, distance(p, P.point(w)) + exact_vertex_field(c, w));
   return best;
+}
+
+double GeodesicOracle::exact_vertex_field(int c, int w) const {
+  if (layout_ == FieldLayout::Exact) return field(c, w);
+  // The Dijkstra value is the sum along the predecessor chain from the city, added in that
+  // order (0 + |c, u1| + |u1, u2| + ...), with the edge lengths computed as the graph did:
+  // repeating it gives the same double.
+  const PredRow pred = pred_row(c);
+  thread_local std::vector<int> chain;
+  chain.clear();
+  for (int u = w; u >= 0; u = pred[u]) chain.push_back(u);
+  if (chain.back() != V_ + c) return kInf;  // not reached
+  const auto& P = env_->partition();
+  auto point = [&](int u) { return u < V_ ? P.point(u) : cities_[u - V_]; };
+  double d = 0.0;
+  for (size_t k = chain.size() - 1; k > 0; --k) d += distance(point(chain[k]), point(chain[k - 1]));
+  return d;
 }
 
 }  // namespace polymtsp::paths

@@ -8,10 +8,13 @@
 // shortest path, so they are sinks. One Dijkstra per city gives its distance field: the exact
 // geodesic distance from the city to every node, with predecessors for the path.
 //
-// Memory: n (v + n) x 12 bytes for the fields plus the edge list.
+// Memory: n (v + n) x 12 bytes for the fields (double distance + int predecessor) plus the edge
+// list; above kExactFieldBytes the compact layout (FieldLayout) takes n v x 6 + n^2 x 6 bytes.
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -52,14 +55,37 @@ struct GraphEstimate {
   double megabytes() const;
 };
 
+/// How the distance fields are stored (the Dijkstra runs in double either way).
+/// Exact: a double and an int predecessor per (city, node): n (v + n) x 12 bytes.
+/// Compact, when Exact would exceed kExactFieldBytes: the city-city distances stay exact doubles
+/// (one triangle, n (n - 1) / 2 x 8 bytes), the predecessors are 16-bit positions in the node's
+/// list of reflex in-neighbours (n (v + n) x 2 bytes), and the vertex values, which only the
+/// §4.3 approximation reads, are floats (n v x 4 bytes): 6 instead of 12 bytes per pair. So
+/// city_distance, city_path and point_city_distance are exactly as in the Exact layout;
+/// node_city can differ from it by float rounding (relative 6e-8) of the field values.
+enum class FieldLayout { Exact, Compact };
+
+/// Largest Exact fields (bytes): 1 GiB (5 000 cities on 50 000 vertices need 3.3 GB Exact,
+/// 1.6 GB Compact). A constant, not the machine's memory, so that plans do not depend on it.
+inline constexpr double kExactFieldBytes = 1024.0 * 1024.0 * 1024.0;
+
+/// The layout GeodesicOracle uses for v map vertices and n cities (Compact also needs every
+/// node to have fewer than 65 534 reflex in-neighbours; beyond that it falls back to Exact).
+FieldLayout field_layout(int vertices, int cities);
+
+/// Bytes of the distance fields in that layout.
+double field_bytes(int vertices, int cities);
+
 /// Cities must lie in W (CityCells of env). O(samples / sources) of the graph build.
 GraphEstimate estimate_graph(const mesh::Environment& env, const std::vector<Point>& cities, int samples = 64);
 
 class GeodesicOracle final : public Oracle {
  public:
   /// Cities must lie in W and be mutually reachable; throws InputError naming the first city that
-  /// is outside W or unreachable from city 0. threads <= 0: all hardware threads.
-  GeodesicOracle(const mesh::Environment& env, std::vector<Point> cities, int threads = 0, ProgressFn progress = {});
+  /// is outside W or unreachable from city 0. threads <= 0: all hardware threads. layout: how the
+  /// fields are stored (default: field_layout(v, n); tests force Compact on small maps).
+  GeodesicOracle(const mesh::Environment& env, std::vector<Point> cities, int threads = 0, ProgressFn progress = {},
+                 std::optional<FieldLayout> layout = std::nullopt);
   ~GeodesicOracle() override;
 
   int city_count() const override { return n_; }
@@ -79,18 +105,68 @@ class GeodesicOracle final : public Oracle {
   /// full refinement ("pa") or the raw cell-vertex path.
   double approx_node_city_path(const Node& v, int c, bool refine, std::vector<Point>* path) const;
 
+  /// One city's distance field, indexable by graph node (vertex id or v + city id): the exact
+  /// geodesic distance from the city (float-rounded at vertices in the Compact layout).
+  class FieldRow {
+   public:
+    double operator[](int node) const {
+      if (exact_) return exact_[node];
+      if (node < V_) return vertex_[node];
+      const int d = node - V_;
+      if (d == c_) return 0.0;
+      return d > c_ ? cities_[static_cast<size_t>(c_) * (2 * n_ - c_ - 1) / 2 + (d - c_ - 1)]
+                    : cities_[static_cast<size_t>(d) * (2 * n_ - d - 1) / 2 + (c_ - d - 1)];
+    }
+
+   private:
+    friend class GeodesicOracle;
+    const double* exact_ = nullptr;   // Exact layout: the row
+    const float* vertex_ = nullptr;   // Compact: vertex values of the row
+    const double* cities_ = nullptr;  // Compact: the city-city triangle
+    int c_ = 0, V_ = 0, n_ = 0;
+  };
+  /// The predecessors of one city's field: the node before `node` on its shortest path from the
+  /// city (-1 for the city itself and unreached nodes).
+  class PredRow {
+   public:
+    int operator[](int node) const {
+      if (exact_) return exact_[node];
+      const uint16_t code = code_[node];
+      if (code >= kSourceCode) return code == kSourceCode ? source_ : -1;
+      return in_from_[in_start_[node] + code];
+    }
+
+   private:
+    friend class GeodesicOracle;
+    static constexpr uint16_t kSourceCode = 0xFFFE;  // the field's city; 0xFFFF: none
+    const int* exact_ = nullptr;
+    const uint16_t* code_ = nullptr;
+    const int* in_start_ = nullptr;
+    const int* in_from_ = nullptr;
+    int source_ = -1;
+  };
+  FieldRow field_row(int c) const;
+  PredRow pred_row(int c) const;
   /// Distance from city c to graph node (vertex id or v + city id).
-  double field(int c, int node) const { return dist_[static_cast<size_t>(c) * N_ + node]; }
+  double field(int c, int node) const {
+    if (layout_ == FieldLayout::Exact) return dist_[static_cast<size_t>(c) * N_ + node];
+    return field_row(c)[node];
+  }
+  FieldLayout layout() const { return layout_; }
   const GeodesicStats& stats() const { return stats_; }
   const mesh::Environment& environment() const { return *env_; }
 
  private:
   void build_graph(int threads);
-  void build_fields(int threads);
+  void build_fields(int threads, FieldLayout layout);
   void build_move_bounds();
   struct DijkstraScratch;
+  // code (optional): also writes each reached node's PredRow code (position of pred in in_from_).
   void dijkstra(int source_node, const std::vector<std::pair<int, double>>& source_adj, double* dist, int* pred,
-                DijkstraScratch& scratch) const;
+                DijkstraScratch& scratch, uint16_t* code = nullptr) const;
+  void build_in_lists();
+  double exact_vertex_field(int c, int w) const;  // the double the Dijkstra computed, in either layout
+  void store_compact(int c, const double* dist, const uint16_t* code);
   const std::vector<double>& vertex_row(int w) const;  // lazily computed vertex-vertex distances (§4.4)
 
   const mesh::Environment* env_;
@@ -103,8 +179,15 @@ class GeodesicOracle final : public Oracle {
   std::vector<int> adj_relay_end_;  // per node: end of its reflex targets in adj_to_ (sinks follow)
   std::vector<int> adj_to_;
   std::vector<double> adj_len_;
-  std::vector<double> dist_;  // n x N
-  std::vector<int> pred_;     // n x N
+  FieldLayout layout_ = FieldLayout::Exact;
+  std::vector<double> dist_;      // Exact: n x N
+  std::vector<int> pred_;         // Exact: n x N
+  std::vector<float> vdist_;      // Compact: n x V
+  std::vector<double> city_tri_;  // Compact: city pairs i < j, row-major triangle
+  std::vector<uint16_t> pcode_;   // Compact: n x N PredRow codes
+  std::vector<int> in_start_;     // Compact: CSR of every node's reflex in-neighbours (ascending)
+  std::vector<int> in_from_;
+  std::vector<uint16_t> adj_in_pos_;  // Compact: per edge, its position in its target's in-list
   // Bounds for skipping moves that round to nothing (move_toward_city): the largest finite
   // vertex value of each city's field (world units), and each cell's bounding-box diagonal
   // (world units; infinity when a vertex of the cell is not reachable from the cities).
