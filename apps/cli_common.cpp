@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -83,14 +84,21 @@ paths::ProgressFn preprocess_progress(bool verbose) {
     const double secs = std::chrono::duration<double>(now - st->t0).count();
     const char* name = stage == paths::PreprocessStage::VisibilityGraph ? "visibility graph" : "distance fields";
     const int pct = total > 0 ? static_cast<int>(100LL * done / total) : 100;
+    // A stage's last line also gives the process's peak resident memory so far.
+    std::string peak;
+    if (done == total) {
+      rusage ru{};
+      getrusage(RUSAGE_SELF, &ru);
+      peak = fmt::format(", peak RSS {:.0f} MB", static_cast<double>(ru.ru_maxrss) / 1024.0);
+    }
     if (tty) {
       if (!st->shown && secs < 1.0) return;
       st->shown = true;
-      fmt::print(stderr, "\rpreprocessing: {} {:3d} % ({}/{}, {:.1f} s)", name, pct, done, total, secs);
+      fmt::print(stderr, "\rpreprocessing: {} {:3d} % ({}/{}, {:.1f} s{})", name, pct, done, total, secs, peak);
       if (done == total) fmt::print(stderr, "\n");
     } else if (verbose && pct / 10 != st->decile) {
       st->decile = pct / 10;
-      fmt::print(stderr, "preprocessing: {} {:3d} % ({}/{}, {:.1f} s)\n", name, pct, done, total, secs);
+      fmt::print(stderr, "preprocessing: {} {:3d} % ({}/{}, {:.1f} s{})\n", name, pct, done, total, secs, peak);
     }
   };
 }

@@ -211,3 +211,43 @@ TEST(Geodesic, PreprocessingProgressReportsBothStagesToTheEnd) {
     EXPECT_EQ(std::get<1>(calls.back()), 40);
   }
 }
+
+// Issue 16 item 3: the compact layout of large maps answers every exact query bit for bit as the
+// exact layout (same Dijkstra, doubles kept for city pairs, vertex values re-summed along the
+// chain) and differs in node_city only by the float rounding of vertex values.
+TEST(Geodesic, CompactFieldsGiveTheSameExactAnswers) {
+  for (uint64_t seed = 50; seed <= 55; ++seed) {
+    SCOPED_TRACE(seed);
+    const mesh::Environment env(polymtsp::testing::random_domain(seed, 3 + seed % 3));
+    const auto cities = random_free_points(env.domain(), 20, seed);
+    const GeodesicOracle ex(env, cities, 2, {}, paths::FieldLayout::Exact);
+    const GeodesicOracle co(env, cities, 2, {}, paths::FieldLayout::Compact);
+    ASSERT_EQ(co.layout(), paths::FieldLayout::Compact);
+    for (int i = 0; i < 20; ++i)
+      for (int j = 0; j < 20; ++j) {
+        ASSERT_EQ(ex.city_distance(i, j), co.city_distance(i, j));
+        const auto a = ex.city_path(i, j), b = co.city_path(i, j);
+        ASSERT_EQ(a.size(), b.size());
+        for (size_t k = 0; k < a.size(); ++k) ASSERT_TRUE(same_coordinates(a[k], b[k]));
+      }
+    const int V = env.partition().vertex_count();
+    for (int c = 0; c < 20; ++c)
+      for (int w = 0; w < V; ++w) ASSERT_NEAR(co.field(c, w), ex.field(c, w), 1e-7 * ex.field(c, w));
+    for (const Point& p : random_free_points(env.domain(), 100, seed + 500)) {
+      const auto v = ex.make_node(p);
+      for (int c = 0; c < 20; c += 3) {
+        ASSERT_EQ(co.point_city_distance(p, c), ex.point_city_distance(p, c));
+        ASSERT_NEAR(co.node_city(v, c), ex.node_city(v, c), 1e-6 * ex.node_city(v, c));
+      }
+    }
+  }
+}
+
+// The layout switches where the exact fields pass 1 GiB, and the memory figure follows it.
+TEST(Geodesic, FieldLayoutAndBytes) {
+  EXPECT_EQ(paths::field_layout(2108, 571), paths::FieldLayout::Exact);
+  EXPECT_DOUBLE_EQ(paths::field_bytes(2108, 571), 571.0 * (2108 + 571) * 12);
+  EXPECT_EQ(paths::field_layout(50004, 5001), paths::FieldLayout::Compact);
+  EXPECT_DOUBLE_EQ(paths::field_bytes(50004, 5001), 5001.0 * 50004 * 4 + 5001.0 * 5000 / 2 * 8 + 5001.0 * 55005 * 2);
+  EXPECT_LT(paths::field_bytes(50004, 5001), 0.5 * 5001.0 * 55005 * 12);
+}

@@ -119,7 +119,9 @@ double field_bytes(int vertices, int cities) {
 }
 
 double GraphEstimate::megabytes() const {
-  return (edges * (sizeof(std::pair<int, double>) + sizeof(int) + sizeof(double)) +
+  // Per edge: the build list's pair, the final target and length, and the compact layout's
+  // in-list entry and position (counted in either layout).
+  return (edges * (sizeof(std::pair<int, double>) + sizeof(int) + sizeof(double) + sizeof(int) + sizeof(uint16_t)) +
           cones * (sizeof(ConeRecord) + VisibilityIndex::bytes_per_entry())) /
          (1024.0 * 1024.0);
 }

@@ -50,8 +50,8 @@ struct GraphEstimate {
   int sampled = 0;   ///< sources expanded for the estimate
   int sources = 0;   ///< all sources (reflex vertices + cities)
   /// Peak bytes while building, in MB: an edge is 16 bytes in the build lists + 12 in the final
-  /// arrays, a cone 12 bytes recorded + 12 in the index (measured peak RSS on the 1000-hole map:
-  /// 924 MB for 986 MB estimated).
+  /// arrays + 6 in the compact layout's in-lists, a cone 12 bytes recorded + 12 in the index (measured peak RSS on the 1000-hole
+  /// map: 924 MB for 986 MB estimated).
   double megabytes() const;
 };
 

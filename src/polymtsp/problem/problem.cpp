@@ -275,16 +275,17 @@ void check_cities_reachable(const mesh::Environment& env, const std::vector<geom
 
 // Refuses, before building them, distance structures above memory_limit_mb().
 void check_memory(const mesh::Environment& env, const std::vector<Point>& points) {
-  // The distance fields dominate memory: n cities x (v + n) nodes x 12 bytes (distance and
-  // predecessor). Refuse up front instead of failing half-way.
-  const double nodes = static_cast<double>(env.partition().vertex_count()) + static_cast<double>(points.size());
-  const double need_mb = static_cast<double>(points.size()) * nodes * 12.0 / (1024.0 * 1024.0);
+  // The distance fields dominate memory (paths::field_bytes: 12 bytes per city x graph node, or
+  // about 6 in the compact layout of large maps). Refuse up front instead of failing half-way.
+  const int vertices = env.partition().vertex_count(), cities = static_cast<int>(points.size());
+  const double nodes = static_cast<double>(vertices) + cities;
+  const double need_mb = paths::field_bytes(vertices, cities) / (1024.0 * 1024.0);
   const double limit_mb = memory_limit_mb();
   if (need_mb > limit_mb)
     throw InputError(fmt::format(
-        "problem too large: the distance fields need about {:.0f} MB ({} cities x {:.0f} graph nodes x 12 bytes), above "
-        "the limit of {:.0f} MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)",
-        need_mb, points.size(), nodes, limit_mb));
+        "problem too large: the distance fields need about {:.0f} MB ({} cities x {:.0f} graph nodes x {:.0f} bytes), "
+        "above the limit of {:.0f} MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)",
+        need_mb, points.size(), nodes, need_mb * 1024.0 * 1024.0 / (cities * nodes), limit_mb));
   // The visibility graph and its cone index grow super-linearly; estimated from a sample.
   const paths::GraphEstimate graph = paths::estimate_graph(env, points);
   if (need_mb + graph.megabytes() > limit_mb)
