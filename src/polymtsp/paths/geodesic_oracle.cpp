@@ -324,6 +324,9 @@ double GeodesicOracle::approx_node_city_path(const Node& v, int c, bool refine, 
   int best = -1;
   double best_len = kInf;
   for (int w : cell.vertices) {
+    // |v, w| >= 0, so a vertex whose field value alone reaches the best sum cannot win (rounding
+    // is monotone: fl(|v, w| + D[w]) >= D[w]); its square root is not computed.
+    if (!(D[w] < best_len)) continue;
     const double l = distance(v.p, P.point(w)) + D[w];
     if (l < best_len) {
       best_len = l;
@@ -451,6 +454,11 @@ Node GeodesicOracle::move_toward_city(const Node& v, int c, double t) const {
 }
 
 const std::vector<double>& GeodesicOracle::vertex_row(int w) const {
+  // SOM-nm asks for the rows of a node's cell vertices on every node-node query: a computed row
+  // is found through a lock-free pointer (rows_ never moves its elements), the lock is taken only
+  // to compute a missing one.
+  std::call_once(row_once_, [&] { row_ptr_ = std::make_unique<std::atomic<const std::vector<double>*>[]>(V_); });
+  if (const std::vector<double>* known = row_ptr_[w].load(std::memory_order_acquire)) return *known;
   std::lock_guard<std::mutex> lock(row_mutex_);
   auto it = rows_.find(w);
   if (it != rows_.end()) return it->second;
@@ -467,7 +475,9 @@ const std::vector<double>& GeodesicOracle::vertex_row(int w) const {
   std::vector<std::pair<double, int>> heap;
   dijkstra(w, src, dist.data(), pred.data(), heap);
   dist.resize(V_);  // vertex part only
-  return rows_.emplace(w, std::move(dist)).first->second;
+  const std::vector<double>& row = rows_.emplace(w, std::move(dist)).first->second;
+  row_ptr_[w].store(&row, std::memory_order_release);
+  return row;
 }
 
 double GeodesicOracle::node_node(const Node& a, const Node& b) const {
@@ -475,11 +485,21 @@ double GeodesicOracle::node_node(const Node& a, const Node& b) const {
   if (env_->walker().from_point(a.p, a.cell, b.p) == mesh::Visibility::Visible) return direct;
   // §4.4: min over w1 of C_a, w2 of C_b of |a, w1| + |S(w1, w2)| + |w2, b|.
   const auto& P = env_->partition();
+  const std::vector<int>& w2s = P.cell(b.cell).vertices;
+  // |w2, b| per vertex of b's cell, once instead of once per w1 (same values, same sums).
+  double d2_small[64];
+  std::vector<double> d2_big;
+  double* d2 = d2_small;
+  if (w2s.size() > std::size(d2_small)) {
+    d2_big.resize(w2s.size());
+    d2 = d2_big.data();
+  }
+  for (size_t i = 0; i < w2s.size(); ++i) d2[i] = distance(P.point(w2s[i]), b.p);
   double best = kInf;
   for (int w1 : P.cell(a.cell).vertices) {
-    const std::vector<double>& row = vertex_row(w1);
+    const double* row = vertex_row(w1).data();
     const double d1 = distance(a.p, P.point(w1));
-    for (int w2 : P.cell(b.cell).vertices) best = std::min(best, d1 + row[w2] + distance(P.point(w2), b.p));
+    for (size_t i = 0; i < w2s.size(); ++i) best = std::min(best, d1 + row[w2s[i]] + d2[i]);
   }
   return best;
 }

@@ -9,6 +9,7 @@
 // geodesic distance from the city to every node, with predecessors for the path.
 //
 // Memory: n (v + n) x 12 bytes for the fields plus the edge list.
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -113,6 +114,8 @@ class GeodesicOracle final : public Oracle {
   mutable std::mutex row_mutex_, pool_mutex_;
   mutable std::vector<std::unique_ptr<VisibilityExpander>> pool_;
   mutable std::unordered_map<int, std::vector<double>> rows_;
+  mutable std::once_flag row_once_;
+  mutable std::unique_ptr<std::atomic<const std::vector<double>*>[]> row_ptr_;  // rows_[w] once computed
 };
 
 }  // namespace polymtsp::paths

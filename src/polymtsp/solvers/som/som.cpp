@@ -57,6 +57,7 @@ class Network {
     depot_node_.assign(k_, -1);
     stamp_.assign(nodes_.size(), 0);
     ring_len_.assign(k_, 0.0);
+    stale_.assign(k_, 1);
     factor_.assign(k_, 1.0);
     edge_len_.assign(nodes_.size(), 0.0);
     // §4.2: rings start as small circles around the depot (here: their robot's start), each with
@@ -281,6 +282,7 @@ class Network {
 
   // §5 (SOM-cc): a node keeps its city until it wins another one; a city keeps its node until
   // another node wins it. A closed ring's start (the paper's depot) has one winner per ring.
+  // Every change of node_city_ marks its ring stale for the SOM-cc length (refresh()).
   void associate(int g, int c, int r) {
     const int old = node_city_[g];
     if (is_goal(old) && old != c) city_node_[old] = -1;
@@ -290,14 +292,23 @@ class Network {
     }
     if (is_goal(c)) {
       const int prev = city_node_[c];
-      if (prev >= 0 && prev != g) node_city_[prev] = -1;
+      if (prev >= 0 && prev != g) clear_city(prev);
       city_node_[c] = g;
     } else {
       const int prev = depot_node_[r];
-      if (prev >= 0 && prev != g) node_city_[prev] = -1;
+      if (prev >= 0 && prev != g) clear_city(prev);
       depot_node_[r] = g;
     }
-    node_city_[g] = c;
+    if (old != c) {
+      node_city_[g] = c;
+      stale_[g / m_] = 1;
+    }
+  }
+
+  void clear_city(int g) {
+    if (node_city_[g] == -1) return;
+    node_city_[g] = -1;
+    stale_[g / m_] = 1;
   }
 
   void refresh_all() {
@@ -350,6 +361,10 @@ class Network {
         edge_len_[idx(r, j)] = edge_length(r, j);
         len += edge_len_[idx(r, j)];
       }
+    } else if (!stale_[r]) {
+      // SOM-cc: the length depends only on the ring's node_city_ entries, and none changed since
+      // the last computation, which would give the same sum in the same order.
+      return;
     } else if (chain(r)) {
       len = chain_route_length(r);
     } else {
@@ -366,6 +381,7 @@ class Network {
       if (first >= 0 && prev != first) len += o_.city_distance(prev, first);
     }
     ring_len_[r] = len;
+    stale_[r] = 0;
   }
 
   const Oracle& o_;
@@ -379,6 +395,7 @@ class Network {
   std::vector<unsigned> stamp_;
   unsigned epoch_ = 0;
   std::vector<double> ring_len_;
+  std::vector<char> stale_;  // SOM-cc: ring r's node_city_ changed since ring_len_[r] was computed
   std::vector<double> factor_;
   std::vector<double> edge_len_;  // SOM-nm: node-node length of ring edge (j, j+1)
   std::vector<double> f_table_;   // f(G, d) for d < neighbourhood * m at gain f_gain_
