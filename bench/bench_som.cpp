@@ -1,6 +1,8 @@
 // SOM solve time with preprocessing split (issue: SOM). n cities at random in W, k robots.
 #include <benchmark/benchmark.h>
 
+#include <time.h>
+
 #include <chrono>
 
 #include "bench_support.hpp"
@@ -10,6 +12,15 @@
 #include "polymtsp/solvers/som/som.hpp"
 
 using namespace polymtsp;
+
+// CPU seconds of this process: on the shared, loaded VM the wall clock also counts the time other
+// sessions hold the core, CPU time much less so (with one preprocessing thread both measure the
+// same work).
+static double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 static void BM_Som(benchmark::State& state, const char* rel, solvers::som::RingLength variant) {
   const int n = static_cast<int>(state.range(0)), k = static_cast<int>(state.range(1));
@@ -21,20 +32,27 @@ static void BM_Som(benchmark::State& state, const char* rel, solvers::som::RingL
   opt.threads = threads;  // preprocessing threads; the SOM itself is sequential
   solvers::som::SomParams params;
   params.ring_length = variant;
-  double prep = 0, som = 0, L = 0, epochs = 0;
+  double prep = 0, som = 0, prep_cpu = 0, som_cpu = 0, L = 0, epochs = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
     const problem::Problem pr = io::problem_from_file(file, opt);
     const auto t1 = std::chrono::steady_clock::now();
+    const double c1 = cpu_seconds();
     const auto res = solvers::som::solve(pr.oracle(), k, pr.scale(), pr.diagonal(), params, solvers::StopCondition(), 7);
     const auto t2 = std::chrono::steady_clock::now();
+    const double c2 = cpu_seconds();
     prep = std::chrono::duration<double>(t1 - t0).count();
     som = std::chrono::duration<double>(t2 - t1).count();
+    prep_cpu = c1 - c0;
+    som_cpu = c2 - c1;
     L = problem::build_solution(pr, res.tours).max_length();
     epochs = res.iterations;
   }
   state.counters["prep_s"] = prep;
   state.counters["epochs_s"] = som;
+  state.counters["prep_cpu_s"] = prep_cpu;    // all threads' CPU time
+  state.counters["epochs_cpu_s"] = som_cpu;
   state.counters["epochs"] = epochs;
   state.counters["L"] = L;
 }

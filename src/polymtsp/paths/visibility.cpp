@@ -180,6 +180,7 @@ VisibilityIndex::VisibilityIndex(int cells, const std::vector<Point>& node_point
       for (const ConeRecord& r : rec) entries_[fill[r.cell]++] = {r.R, r.L};
     }
     dense_begin_.back() = static_cast<uint32_t>(entries_.size());
+    build_slot_codes();
     return;
   }
   // Cell-major CSR with the source id of every entry, for a binary search per query.
@@ -199,17 +200,38 @@ VisibilityIndex::VisibilityIndex(int cells, const std::vector<Point>& node_point
     }
 }
 
+void VisibilityIndex::build_slot_codes() {
+  const size_t slots = dense_begin_.size() - 1;
+  slot_codes_.assign((slots + 15) / 16, 0);
+  for (size_t slot = 0; slot < slots; ++slot) {
+    uint32_t code = kSlotEmpty;
+    for (uint32_t k = dense_begin_[slot]; k < dense_begin_[slot + 1]; ++k) {
+      if (entries_[k].R == ConeRecord::kFullCell) {
+        code = kSlotFull;
+        break;
+      }
+      code = kSlotCones;
+    }
+    slot_codes_[slot >> 4] |= code << ((slot & 15) * 2);
+  }
+}
+
 bool VisibilityIndex::visible(Point p, int cell, int node) const {
-  const Point u = (*node_points_)[node];
   const std::vector<Point>& pts = *node_points_;
-  auto seen = [&](const Entry& x) { return x.R == ConeRecord::kFullCell || in_cone(u, pts[x.R], pts[x.L], p); };
   if (!dense_begin_.empty()) {
-    // The entries of slot (node, cell) run to the begin of the next slot.
     const size_t slot = static_cast<size_t>(node) * cells_ + cell;
+    // An empty slot sees nothing, a whole-cell cone sees every p: the answer of the entry scan
+    // below, without touching the large tables.
+    const uint32_t code = slot_code(slot);
+    if (code != kSlotCones) return code == kSlotFull;
+    // The entries of slot (node, cell) run to the begin of the next slot; none is a whole cell.
+    const Point u = pts[node];
     for (uint32_t k = dense_begin_[slot]; k < dense_begin_[slot + 1]; ++k)
-      if (seen(entries_[k])) return true;
+      if (in_cone(u, pts[entries_[k].R], pts[entries_[k].L], p)) return true;
     return false;
   }
+  const Point u = pts[node];
+  auto seen = [&](const Entry& x) { return x.R == ConeRecord::kFullCell || in_cone(u, pts[x.R], pts[x.L], p); };
   const int* b = entry_node_.data() + start_[cell];
   const int* e = entry_node_.data() + start_[cell + 1];
   for (const int* it = std::lower_bound(b, e, node); it != e && *it == node; ++it)

@@ -109,6 +109,13 @@ class VisibilityIndex {
   const std::vector<Point>* node_points_;
   size_t nodes_;
   int cells_;
+  // Dense layout: a 2-bit summary of every (node, cell) slot, kSlot*, 16 slots per word. At 0.6 MB
+  // for cha02 with 570 cities (against 9.5 MB of dense_begin_) it stays in cache, and most SOM
+  // queries end there: the slot is empty (never visible) or holds a whole-cell cone.
+  static constexpr uint32_t kSlotEmpty = 0, kSlotFull = 1, kSlotCones = 2;
+  uint32_t slot_code(size_t slot) const { return (slot_codes_[slot >> 4] >> ((slot & 15) * 2)) & 3u; }
+  void build_slot_codes();
+  std::vector<uint32_t> slot_codes_;
   std::vector<Entry> entries_;         // dense: node-major, by cell; sparse: cell-major, by node
   std::vector<uint32_t> dense_begin_;  // dense: [node * cells + cell] -> first entry, end = next slot
   std::vector<int> start_;             // sparse: CSR over cells into entries_ / entry_node_
