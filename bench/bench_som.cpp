@@ -1,6 +1,5 @@
 // SOM solve time with preprocessing split (issue: SOM). n cities at random in W, k robots.
 #include <benchmark/benchmark.h>
-
 #include <time.h>
 
 #include <chrono>
@@ -51,16 +50,24 @@ static void BM_Som(benchmark::State& state, const char* rel, solvers::som::RingL
   }
   state.counters["prep_s"] = prep;
   state.counters["epochs_s"] = som;
-  state.counters["prep_cpu_s"] = prep_cpu;    // all threads' CPU time
+  state.counters["prep_cpu_s"] = prep_cpu;  // all threads' CPU time
   state.counters["epochs_cpu_s"] = som_cpu;
   state.counters["epochs"] = epochs;
   state.counters["L"] = L;
 }
 BENCHMARK_CAPTURE(BM_Som, cc_cha02_2108v, "maps/iron-harvest/cha02.txt", solvers::som::RingLength::CityTour)
-    ->Args({570, 3, 1})->Args({570, 3, 2})->Unit(benchmark::kMillisecond)->Iterations(1);
+    ->Args({570, 3, 1})
+    ->Args({570, 3, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK_CAPTURE(BM_Som, nm_cha02_2108v, "maps/iron-harvest/cha02.txt", solvers::som::RingLength::NodeNode)
-    ->Args({570, 3, 1})->Unit(benchmark::kMillisecond)->Iterations(1);
+    ->Args({570, 3, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK_CAPTURE(BM_Som, cc_potholes, "maps/potholes.txt", solvers::som::RingLength::CityTour)
-    ->Args({68, 3, 1})->Args({282, 3, 1})->Unit(benchmark::kMillisecond)->Iterations(3);
+    ->Args({68, 3, 1})
+    ->Args({282, 3, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 BENCHMARK_MAIN();
