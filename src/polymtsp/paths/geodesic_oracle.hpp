@@ -10,6 +10,7 @@
 //
 // Memory: n (v + n) x 12 bytes for the fields (double distance + int predecessor) plus the edge
 // list; above kExactFieldBytes the compact layout (FieldLayout) takes n v x 6 + n^2 x 6 bytes.
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -198,6 +199,8 @@ class GeodesicOracle final : public Oracle {
   mutable std::mutex row_mutex_, pool_mutex_;
   mutable std::vector<std::unique_ptr<VisibilityExpander>> pool_;
   mutable std::unordered_map<int, std::vector<double>> rows_;
+  mutable std::once_flag row_once_;
+  mutable std::unique_ptr<std::atomic<const std::vector<double>*>[]> row_ptr_;  // rows_[w] once computed
 };
 
 }  // namespace polymtsp::paths
