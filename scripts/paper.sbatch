@@ -8,7 +8,9 @@
 #SBATCH --mem=8G
 #SBATCH --time=04:00:00
 #SBATCH --output=logs/%x-%a.out
+# POLYMTSP_BIN, POLYMTSP_SUITE and POLYMTSP_OUT (sbatch --export) run another suite the same way
+# (scripts/slurm_smoke.sh: suites/small.json on a one-node cluster).
 set -euo pipefail
-srun build/polymtsp bench suites/paper.json --out runs/paper \
+srun "${POLYMTSP_BIN:-build/polymtsp}" bench "${POLYMTSP_SUITE:-suites/paper.json}" --out "${POLYMTSP_OUT:-runs/paper}" \
      --shard "${SLURM_ARRAY_TASK_ID}/${SLURM_ARRAY_TASK_COUNT}" \
      --jobs "${SLURM_CPUS_PER_TASK}" --resume
