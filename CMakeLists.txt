@@ -160,7 +160,8 @@ polymtsp_module(polymtsp_export
 polymtsp_module(polymtsp_solvers
   SOURCES src/polymtsp/solvers/solver.cpp src/polymtsp/solvers/registry.cpp
           src/polymtsp/solvers/som/som.cpp
-          src/polymtsp/solvers/som/som_solver.cpp src/polymtsp/solvers/genius/geni.cpp src/polymtsp/solvers/genius/genius.cpp
+          src/polymtsp/solvers/som/som_solver.cpp src/polymtsp/solvers/polish/polish.cpp
+          src/polymtsp/solvers/genius/geni.cpp src/polymtsp/solvers/genius/genius.cpp
           src/polymtsp/solvers/genius/genius_solver.cpp src/polymtsp/solvers/hybrid/som_genius.cpp
           src/polymtsp/solvers/hgs/instance.cpp src/polymtsp/solvers/hgs/split.cpp src/polymtsp/solvers/hgs/routes.cpp
           src/polymtsp/solvers/hgs/moves/relocate.cpp src/polymtsp/solvers/hgs/moves/swap.cpp

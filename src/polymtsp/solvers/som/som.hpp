@@ -36,6 +36,11 @@ struct SomParams {
   double delta = 0.001;                                ///< stop when the epoch error < delta (world units; paper: 0.001)
   int max_epochs = 180;                                ///< epoch limit (paper: 180), >= 1
   double init_radius = 0.01;                           ///< initial ring radius around the depot, fraction of the map diagonal
+  /// Beyond the paper (issue 16): after learning, 2-opt and or-opt every tour and move goals off
+  /// the longest route on the exact distances (solvers/polish/polish.hpp), within the run's time
+  /// limit. Off by default, so som-cc and som-nm stay the paper's. Applied by solve_in_context
+  /// (som_solver.hpp: the registry rows), not by solve() below.
+  bool polish = false;
 };
 
 /// Per-epoch observer for pictures (--frames): epoch number, node positions per ring, G, error.

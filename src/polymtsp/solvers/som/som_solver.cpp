@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "polymtsp/solvers/polish/polish.hpp"
+
 namespace polymtsp::solvers::som {
 
 std::vector<ParamSpec> param_specs() {
@@ -24,6 +26,15 @@ std::vector<ParamSpec> param_specs() {
        "when ring lengths of eq. (6) are recomputed: after each adaptation of the winner's ring (presentation) or once per "
        "epoch (epoch)",
        {"presentation", "epoch"}},
+      {"polish",
+       ParamType::Integer,
+       0,
+       1,
+       d.polish ? 1 : 0,
+       "",
+       "1: after learning, 2-opt and or-opt each tour and move goals off the longest on the exact distances (beyond "
+       "the paper); 0: the paper's SOM",
+       {}},
   };
 }
 
@@ -32,6 +43,7 @@ SomParams params_from(const ParamValues& values, RingLength variant) {
   sp.ring_length = variant;
   sp.max_epochs = values.integer("epochs");
   sp.refresh = values.choice("ring_refresh") == "epoch" ? RingRefresh::PerEpoch : RingRefresh::PerPresentation;
+  sp.polish = values.integer("polish") == 1;
   return sp;
 }
 
@@ -47,8 +59,11 @@ SolveResult solve_in_context(const SolverContext& ctx, const SomParams& params) 
       s.error = error;
       ctx.observer(s);
     };
-  return solve(ctx.oracle, ctx.robots, ctx.scale, ctx.diagonal, params, ctx.stop, ctx.seed, epoch_observer,
-               {ctx.goals, ctx.fleet});
+  SolveResult res =
+      solve(ctx.oracle, ctx.robots, ctx.scale, ctx.diagonal, params, ctx.stop, ctx.seed, epoch_observer, {ctx.goals, ctx.fleet});
+  if (params.polish && !polish::polish(ctx.oracle, ctx.scale, goal_count(ctx), fleet_of(ctx), ctx.seed, ctx.stop, res.tours))
+    res.status = SolveStatus::TimeLimit;
+  return res;
 }
 
 SolverInfo describe_som_cc() {

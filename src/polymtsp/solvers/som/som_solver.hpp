@@ -8,7 +8,7 @@ namespace polymtsp::solvers::som {
 SolverInfo describe_som_cc();
 SolverInfo describe_som_nm();
 
-/// The SOM parameters a run may set (epochs, ring_refresh), with the paper's defaults.
+/// The SOM parameters a run may set (epochs, ring_refresh, polish), with the paper's defaults.
 std::vector<ParamSpec> param_specs();
 /// SomParams of a variant with the run's values applied.
 SomParams params_from(const ParamValues& values, RingLength variant);
