@@ -9,8 +9,10 @@
 #SBATCH --time=04:00:00
 #SBATCH --output=logs/%x-%a.out
 # POLYMTSP_BIN, POLYMTSP_SUITE and POLYMTSP_OUT (sbatch --export) run another suite the same way
-# (scripts/slurm_smoke.sh: suites/small.json on a one-node cluster).
+# (scripts/slurm_smoke.sh: suites/small.json on a one-node cluster). The shard count N is the
+# array's task count; resubmitting some tasks alone needs it given, since their array is smaller:
+#   sbatch --array=5,9 --export=ALL,POLYMTSP_SHARDS=16 scripts/paper.sbatch
 set -euo pipefail
 srun "${POLYMTSP_BIN:-build/polymtsp}" bench "${POLYMTSP_SUITE:-suites/paper.json}" --out "${POLYMTSP_OUT:-runs/paper}" \
-     --shard "${SLURM_ARRAY_TASK_ID}/${SLURM_ARRAY_TASK_COUNT}" \
+     --shard "${SLURM_ARRAY_TASK_ID}/${POLYMTSP_SHARDS:-${SLURM_ARRAY_TASK_COUNT}}" \
      --jobs "${SLURM_CPUS_PER_TASK}" --resume

@@ -5,8 +5,9 @@ PKGS=(build-essential cmake ninja-build pkg-config libgeos-dev nlohmann-json3-de
       libfmt-dev libcairo2-dev libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev libpng-dev libssl-dev
       python3 python3-yaml python3-jsonschema
       python3-dev pybind11-dev python3-pybind11 python3-pytest python3-numpy chromium)
-# --ci adds the tools of the sanitizer and fuzzing jobs (clang with libFuzzer and sanitizer runtimes).
-if [ "${1:-}" = "--ci" ]; then PKGS+=(clang libclang-rt-14-dev); fi
+# --ci adds the tools of the sanitizer and fuzzing jobs (clang with libFuzzer and sanitizer runtimes)
+# and of the Slurm campaign (scripts/slurm_smoke.sh: slurm-wlm, munge).
+if [ "${1:-}" = "--ci" ]; then PKGS+=(clang libclang-rt-14-dev slurm-wlm munge); fi
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -5,7 +5,8 @@
 # with SHARDS array tasks (sbatch options and POLYMTSP_SUITE / POLYMTSP_OUT / POLYMTSP_BIN override
 # its paper-sized defaults), waits for it, checks that every task completed and that every run of
 # the suite is recorded exactly once (per run key, hence per cell) in the shards' run files,
-# merges them with bench-report, and stops every daemon it started (trap on exit).
+# resubmits task 2 alone (it must skip every recorded run), merges the shards with bench-report,
+# and stops every daemon it started (trap on exit). docs/BENCH.md quotes its output.
 #
 # Usage: scripts/slurm_smoke.sh [POLYMTSP_BINARY]          (default: build/polymtsp)
 # Environment: SLURM_SMOKE_SHARDS (array tasks, >= 2, default 3), SLURM_SMOKE_TIMEOUT (seconds to
@@ -70,10 +71,13 @@ show_logs() {
 }
 
 # Stops what this script started: the job (if any), then the daemons by their own pids, newest
-# first (slurmd, slurmctld, munged); SIGTERM, then SIGKILL after 10 s.
+# first (slurmd, slurmctld, munged); SIGTERM, then SIGKILL after 10 s. $1: the exit status.
+# Output goes to the script's own stdout/stderr (fds 3 and 4), whatever redirection was active
+# when a signal arrived.
 cleanup() {
-  local rc=$?
+  local rc=${1:-$?}
   trap - EXIT INT TERM
+  exec 1>&3 2>&4
   if [ -n "$jobid" ] && [ -S "$tmp/munge/munge.socket" ]; then timeout 10 scancel "$jobid" 2>/dev/null || true; fi
   if ((rc != 0 || failed)); then show_logs; fi
   for ((i = ${#daemon_pids[@]} - 1; i >= 0; i--)); do
@@ -89,9 +93,13 @@ cleanup() {
   if [ "${SLURM_SMOKE_KEEP:-0}" = 1 ]; then say "kept $tmp"; else rm -rf "$tmp"; fi
   exit "$rc"
 }
+exec 3>&1 4>&2
 trap cleanup EXIT
-trap 'exit 130' INT
-trap 'exit 143' TERM
+trap 'echo "slurm_smoke: interrupted" >&4; cleanup 130' INT
+trap 'echo "slurm_smoke: terminated" >&4; cleanup 143' TERM
+# Every daemon runs under a watchdog: should this script die without its trap (SIGKILL), the
+# daemons still end after the job's time budget and a margin.
+watchdog=(timeout --kill-after=10 $((TIMEOUT + 300)))
 
 # Waits up to $1 seconds for the command "${@:2}" to succeed.
 wait_for() {
@@ -108,7 +116,7 @@ wait_for() {
 mungekey --create --keyfile="$tmp/munge/munge.key" >/dev/null 2>&1 ||
   dd if=/dev/urandom of="$tmp/munge/munge.key" bs=1024 count=1 status=none
 chmod 400 "$tmp/munge/munge.key"
-munged -F --force --socket="$tmp/munge/munge.socket" --key-file="$tmp/munge/munge.key" \
+"${watchdog[@]}" munged -F --force --socket="$tmp/munge/munge.socket" --key-file="$tmp/munge/munge.key" \
   --pid-file="$tmp/munge/munged.pid" --seed-file="$tmp/munge/munged.seed" --log-file="$tmp/munged.log" \
   >>"$tmp/munged.log" 2>&1 &
 daemon_pids+=($!)
@@ -159,10 +167,10 @@ NodeName=$host NodeAddr=127.0.0.1 $node_line State=UNKNOWN
 PartitionName=smoke Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
 
-slurmctld -D -i -f "$SLURM_CONF" >>"$tmp/slurmctld.log" 2>&1 &
+"${watchdog[@]}" slurmctld -D -i -f "$SLURM_CONF" >>"$tmp/slurmctld.log" 2>&1 &
 daemon_pids+=($!)
 wait_for 30 scontrol ping || die "slurmctld did not answer on port $ctl_port within 30 s"
-slurmd -D -f "$SLURM_CONF" -N "$host" >>"$tmp/slurmd.log" 2>&1 &
+"${watchdog[@]}" slurmd -D -f "$SLURM_CONF" -N "$host" >>"$tmp/slurmd.log" 2>&1 &
 daemon_pids+=($!)
 node_idle() { sinfo -h -n "$host" -o %T | grep -qx idle; }
 wait_for 60 node_idle || die "node $host not idle within 60 s (sinfo: $(sinfo -h -o '%T %E' 2>&1 | head -1))"
@@ -180,10 +188,18 @@ job_done() { [ -z "$(squeue -h -j "$jobid" -o %i 2>/dev/null)" ]; }
 wait_for "$TIMEOUT" job_done || die "job $jobid not finished within $TIMEOUT s (squeue: $(squeue -h -j "$jobid" -o '%i %T %R' | tr '\n' ';'))"
 say "job $jobid finished after $((SECONDS - start)) s"
 
-# Every task COMPLETED with exit code 0 (slurmctld keeps finished jobs for MinJobAge).
-states=$(scontrol -o show job "$jobid" | sed -n 's/.*ArrayTaskId=\([0-9]*\) .*JobState=\([A-Z_]*\) .* ExitCode=\([0-9:]*\) .*/\1 \2 \3/p' | sort -n)
-say "tasks (id state exit): $(echo "$states" | paste -sd';' | sed 's/;/; /g')"
-[ "$(echo "$states" | grep -c ' COMPLETED 0:0$')" -eq "$SHARDS" ] || die "not every array task completed with exit code 0"
+# "ID STATE EXIT" per task of array job $1 (slurmctld keeps finished jobs for MinJobAge).
+task_states() {
+  scontrol -o show job "$1" | sed -n 's/.*ArrayTaskId=\([0-9]*\) .*JobState=\([A-Z_]*\) .* ExitCode=\([0-9:]*\) .*/\1 \2 \3/p' | sort -n
+}
+# Dies unless the $2 tasks of array job $1 all COMPLETED with exit code 0.
+expect_completed() {
+  local states
+  states=$(task_states "$1")
+  say "job $1 tasks (id state exit): $(echo "$states" | paste -sd';' | sed 's/;/; /g')"
+  [ "$(echo "$states" | grep -c ' COMPLETED 0:0$')" -eq "$2" ] || die "not every task of job $1 completed with exit code 0"
+}
+expect_completed "$jobid" "$SHARDS"
 
 # --- every run of the suite exactly once, in the file of its own shard
 "$BIN" bench "$SUITE" --list | sed 's/  seed=.*//' | sort >"$tmp/expected"
@@ -216,11 +232,26 @@ join -1 2 -2 2 "$tmp/ce" "$tmp/cg" | while read -r cell want got; do
 done || die "a cell has another run count than the suite"
 [ "$(join -1 2 -2 2 "$tmp/ce" "$tmp/cg" | wc -l)" -eq "$(wc -l <"$tmp/ce")" ] || die "a cell of the suite has no runs"
 
+# --- a resubmitted task (docs/BENCH.md: rerunning a task with the same index resumes it) runs
+# nothing again. Its array has one task, so the shard count is given (POLYMTSP_SHARDS).
+before=$(md5sum <"$tmp/runs/runs-2-of-$SHARDS.jsonl")
+jobid=$(sbatch --parsable --chdir="$ROOT" --array=2 --cpus-per-task=1 --mem=500M --time=10 \
+  --output="$tmp/logs/resubmitted-%a.out" \
+  --export="ALL,POLYMTSP_BIN=$BIN,POLYMTSP_SUITE=$SUITE,POLYMTSP_OUT=$tmp/runs,POLYMTSP_SHARDS=$SHARDS" \
+  "$ROOT/scripts/paper.sbatch") || die "sbatch refused the resubmitted task"
+jobid=${jobid%%;*}
+wait_for "$TIMEOUT" job_done || die "resubmitted job $jobid not finished within $TIMEOUT s"
+expect_completed "$jobid" 1
+grep -q "shard 2/$SHARDS: 0 to do" "$tmp/logs/resubmitted-2.out" ||
+  die "the resubmitted task 2 did not skip its recorded runs: $(head -n 2 "$tmp/logs/resubmitted-2.out")"
+[ "$(md5sum <"$tmp/runs/runs-2-of-$SHARDS.jsonl")" = "$before" ] || die "the resubmitted task 2 changed runs-2-of-$SHARDS.jsonl"
+say "resubmitted task 2 (job $jobid): $(grep -m1 'runs in all' "$tmp/logs/resubmitted-2.out")"
+
 # --- the merge
 "$BIN" bench-report "$tmp/runs" --out "$tmp/report" --no-pictures >"$tmp/report.log" 2>&1 ||
   die "bench-report failed: $(tail -n 3 "$tmp/report.log")"
 if grep -qiE 'missing|duplicate|warning' "$tmp/report.log"; then die "bench-report warns: $(grep -iE 'missing|duplicate|warning' "$tmp/report.log" | head -3)"; fi
 [ -s "$tmp/report/REPORT.md" ] || die "bench-report wrote no REPORT.md"
 say "bench-report merged $total runs from $SHARDS shards: $(head -n 1 "$tmp/report.log")"
-say "OK: $total runs of suites/small.json, each exactly once, over $SHARDS Slurm array tasks"
+say "OK: $total runs of suites/small.json, each exactly once, over $SHARDS Slurm array tasks ($SECONDS s in all)"
 failed=0
