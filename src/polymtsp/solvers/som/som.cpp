@@ -52,8 +52,6 @@ class Network {
     const int k = k_;
     m_ = std::max(3, static_cast<int>(std::ceil(p.nodes_per_city * n_ / k)));
     nodes_.resize(static_cast<size_t>(k_) * m_);
-    xs_.resize(nodes_.size());
-    ys_.resize(nodes_.size());
     node_city_.assign(nodes_.size(), -1);
     city_node_.assign(n_ + 1, -1);
     depot_node_.assign(k_, -1);
@@ -82,7 +80,7 @@ class Network {
           } catch (const InputError&) {
           }
         }
-        place(idx(r, j), v);
+        nodes_[idx(r, j)] = v;
       }
     }
     gain_ = p.gain_a + p.gain_b * n_;
@@ -144,12 +142,6 @@ class Network {
 
  private:
   bool chain(int r) const { return !fleet_[r].closed(); }
-
-  void place(size_t g, const Node& v) {
-    nodes_[g] = v;
-    xs_[g] = v.p.x;
-    ys_[g] = v.p.y;
-  }
   bool is_goal(int c) const { return c >= 1 && c <= n_; }
 
   // The anchors of ring r at the start of an epoch: each wins its node, which is adapted towards
@@ -213,67 +205,38 @@ class Network {
       return Key{d * factor_[g / m_], d, g};
     };
     const size_t M = nodes_.size();
-    // Pass 1 over flat arrays (vectorisable): Euclidean lower keys, squared, per node; inhibited
-    // nodes get an infinite score key. Then the node of least lower key (lexicographic, first
-    // index on ties).
-    e2_.resize(M);
-    s2_.resize(M);
+    lb_.resize(M);
+    // Pass 1: Euclidean lower keys (squared) and the node of least lower key (lexicographic,
+    // first index on ties), the running minimum kept in locals instead of re-read from lb_.
+    size_t first = M;
+    double min_s = INFINITY, min_e = INFINITY;
     for (int r = 0; r < k_; ++r) {
       const double f2 = factor_[r] * factor_[r];
       const size_t g0 = idx(r, 0), g1 = g0 + m_;
       for (size_t g = g0; g < g1; ++g) {
-        const double dx = xs_[g] - pc.x, dy = ys_[g] - pc.y;
-        const double e2 = dx * dx + dy * dy;
-        e2_[g] = e2;
-        s2_[g] = stamp_[g] == epoch_ ? INFINITY : e2 * f2;
-      }
-    }
-    double min_s = INFINITY;
-    for (size_t g = 0; g < M; ++g) min_s = std::min(min_s, s2_[g]);
-    size_t first = M;
-    double min_e = INFINITY;
-    if (min_s < INFINITY) {
-      for (size_t g = 0; g < M; ++g)
-        if (s2_[g] == min_s && (first == M || e2_[g] < min_e)) {
-          first = g;
-          min_e = e2_[g];
-        }
-    } else {
-      // Every lower key overflowed (or all nodes are inhibited): the plain lexicographic scan.
-      for (size_t g = 0; g < M; ++g) {
         if (stamp_[g] == epoch_) continue;
-        const double s2 = e2_[g] * (factor_[g / m_] * factor_[g / m_]);
-        if (first == M || s2 < min_s || (s2 == min_s && e2_[g] < min_e)) {
+        const double dx = nodes_[g].p.x - pc.x, dy = nodes_[g].p.y - pc.y;
+        const double e2 = dx * dx + dy * dy, s2 = e2 * f2;
+        lb_[g] = {s2, e2};
+        if (first == M || s2 < min_s || (s2 == min_s && e2 < min_e)) {
           first = g;
           min_s = s2;
-          min_e = e2_[g];
+          min_e = e2;
         }
       }
-      for (size_t g = 0; g < M; ++g)
-        if (stamp_[g] != epoch_) s2_[g] = e2_[g] * (factor_[g / m_] * factor_[g / m_]);
     }
-    // Pass 2: candidates whose lower key does not exceed the best exact key, cheapest first (a
-    // heap: the scan usually stops after a few of them; (key, index) is a strict order, so the
-    // order is that of a full sort).
+    // Pass 2: candidates whose lower key does not exceed the best exact key, cheapest first.
     Key best = exact(first);
     cand_.clear();
     const double bs2 = best.score * best.score, bd2 = best.dist * best.dist;
     for (size_t g = 0; g < M; ++g) {
       if (stamp_[g] == epoch_ || g == first) continue;
-      if (s2_[g] < bs2 || (s2_[g] == bs2 && e2_[g] <= bd2)) cand_.push_back(g);
+      if (lb_[g].first < bs2 || (lb_[g].first == bs2 && lb_[g].second <= bd2)) cand_.push_back(g);
     }
-    auto later = [&](size_t a, size_t b) {
-      if (s2_[a] != s2_[b]) return s2_[a] > s2_[b];
-      if (e2_[a] != e2_[b]) return e2_[a] > e2_[b];
-      return a > b;
-    };
-    std::make_heap(cand_.begin(), cand_.end(), later);
-    while (!cand_.empty()) {
-      std::pop_heap(cand_.begin(), cand_.end(), later);
-      const size_t g = cand_.back();
-      cand_.pop_back();
+    std::sort(cand_.begin(), cand_.end(), [&](size_t a, size_t b) { return lb_[a] < lb_[b] || (lb_[a] == lb_[b] && a < b); });
+    for (size_t g : cand_) {
       const double s2 = best.score * best.score, d2 = best.dist * best.dist;
-      if (s2_[g] > s2 || (s2_[g] == s2 && e2_[g] > d2)) break;
+      if (lb_[g].first > s2 || (lb_[g].first == s2 && lb_[g].second > d2)) break;
       const Key kx = exact(g);
       if (kx < best) best = kx;
     }
@@ -300,19 +263,19 @@ class Network {
       moved = d;
       const double t = P_.mu * f;
       if (d == 0) {
-        place(idx(r, j), o_.move_toward_city(nodes_[idx(r, j)], c, t));
+        nodes_[idx(r, j)] = o_.move_toward_city(nodes_[idx(r, j)], c, t);
         continue;
       }
       if (chain(r)) {
         // Chain neighbours j + d and j - d that exist (no wrap).
-        if (j + d < m_) place(idx(r, j + d), o_.move_toward_city(nodes_[idx(r, j + d)], c, t));
-        if (j - d >= 0) place(idx(r, j - d), o_.move_toward_city(nodes_[idx(r, j - d)], c, t));
+        if (j + d < m_) nodes_[idx(r, j + d)] = o_.move_toward_city(nodes_[idx(r, j + d)], c, t);
+        if (j - d >= 0) nodes_[idx(r, j - d)] = o_.move_toward_city(nodes_[idx(r, j - d)], c, t);
         continue;
       }
       // Ring neighbours j + d and j - d (d < m: one wrap at most, no division).
       const int a = j + d >= m_ ? j + d - m_ : j + d, b = j - d < 0 ? j - d + m_ : j - d;
-      place(idx(r, a), o_.move_toward_city(nodes_[idx(r, a)], c, t));
-      if (b != a) place(idx(r, b), o_.move_toward_city(nodes_[idx(r, b)], c, t));
+      nodes_[idx(r, a)] = o_.move_toward_city(nodes_[idx(r, a)], c, t);
+      if (b != a) nodes_[idx(r, b)] = o_.move_toward_city(nodes_[idx(r, b)], c, t);
     }
     return moved;
   }
@@ -439,8 +402,7 @@ class Network {
   double f_gain_ = -1;
   double gain_ = 0;
   std::vector<int> perm_;
-  std::vector<double> xs_, ys_;  // node coordinates, flat for the winner search (kept by place())
-  std::vector<double> e2_, s2_;  // winner search: squared Euclidean distance and lower score key
+  std::vector<std::pair<double, double>> lb_;
   std::vector<size_t> cand_;
 };
 
