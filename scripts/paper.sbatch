@@ -8,6 +8,8 @@
 #SBATCH --mem=8G
 #SBATCH --time=04:00:00
 #SBATCH --output=logs/%x-%a.out
+# Slurm opens that file before the task starts and fails the task when logs/ is missing: create
+# it first (mkdir -p logs) in the folder you submit from.
 # POLYMTSP_BIN, POLYMTSP_SUITE and POLYMTSP_OUT (sbatch --export) run another suite the same way
 # (scripts/slurm_smoke.sh: suites/small.json on a one-node cluster). The shard count N is the
 # array's task count; resubmitting some tasks alone needs it given, since their array is smaller:
