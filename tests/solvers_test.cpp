@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -206,4 +208,19 @@ TEST(Hybrid, SomThenGeniusIsValidAndNeverWorseThanItsSomStart) {
     ASSERT_TRUE(problem::validate(pr, s2, k).ok());
     EXPECT_LE(s2.max_length(), s1.max_length() * (1 + 1e-12));
   }
+}
+
+// A phase's stop condition (hgs's seed solver): a share of the time left, the run's cancel flag,
+// and no limit when the run has none (iteration budgets stay deterministic).
+TEST(StopCondition, ShareOfRestIsAShareOfTheTimeLeft) {
+  std::atomic<bool> cancel{false};
+  const solvers::StopCondition run(10.0, &cancel);
+  const solvers::StopCondition phase = run.share_of_rest(0.3);
+  EXPECT_LE(phase.limit(), 3.0);
+  EXPECT_GT(phase.limit(), 2.9);
+  EXPECT_FALSE(phase.expired());
+  cancel = true;
+  EXPECT_TRUE(phase.expired());
+  EXPECT_TRUE(std::isinf(solvers::StopCondition().share_of_rest(0.3).limit()));
+  EXPECT_EQ(solvers::StopCondition(0.0).share_of_rest(0.5).limit(), 0.0);
 }

@@ -1,7 +1,9 @@
 #pragma once
 // The one entry shape every solver shares: solve(problem, k, params, stop, seed) -> tours.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -32,6 +34,12 @@ class StopCondition {
   bool expired() const { return (cancel_ && cancel_->load(std::memory_order_relaxed)) || elapsed() >= limit_; }
   /// The budget, s (infinity: none); lets an anytime solver plan its phases.
   double limit() const { return limit_; }
+  /// A stop condition for one phase of a run: from now, `share` (in [0, 1]) of the time that is
+  /// left, and the same cancel flag. Without a limit the phase has none either (so a run with an
+  /// iteration budget stays deterministic).
+  StopCondition share_of_rest(double share) const {
+    return StopCondition(std::isinf(limit_) ? limit_ : share * std::max(0.0, limit_ - elapsed()), cancel_);
+  }
 
  private:
   std::chrono::steady_clock::time_point start_;

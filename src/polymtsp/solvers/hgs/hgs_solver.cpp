@@ -35,6 +35,7 @@ std::vector<ParamSpec> param_specs(const HgsParams& d) {
        "",
        "under a time limit, stop building the initial population after this fraction of it",
        {}},
+      {"seed_share", ParamType::Real, 0, 1, d.seed_share, "", "under a time limit, the seed solver's fraction of it", {}},
       {"generation",
        ParamType::Integer,
        1,
@@ -99,6 +100,7 @@ HgsParams params_from(const ParamValues& v) {
   p.generation = v.integer("generation");
   p.initial = v.integer("initial");
   p.initial_share = v.real("initial_share");
+  p.seed_share = v.real("seed_share");
   p.elite = v.integer("elite");
   p.close = v.integer("close");
   p.granularity = v.integer("granularity");
@@ -131,7 +133,8 @@ SolveResult solve(const SolverContext& ctx, const HgsParams& params) {
   if (params.seed_solver != "none" && n <= params.seed_max_goals) {
     const SolverInfo& seeder = find_solver(params.seed_solver);
     const Observer quiet;  // the seed's epochs are not this run's iterations
-    const SolverContext sub{ctx.oracle, ctx.scale, ctx.diagonal, ctx.robots, ctx.seed, ctx.stop, quiet, ctx.goals, ctx.fleet};
+    const StopCondition seed_stop = ctx.stop.share_of_rest(params.seed_share);
+    const SolverContext sub{ctx.oracle, ctx.scale, ctx.diagonal, ctx.robots, ctx.seed, seed_stop, quiet, ctx.goals, ctx.fleet};
     seed = seeder.solve(sub, resolve_params(seeder, nlohmann::json::object())).tours;
   }
   const Individual best = ga.run(res.status, res.iterations, seed.empty() ? nullptr : &seed);
