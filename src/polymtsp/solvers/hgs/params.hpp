@@ -19,17 +19,18 @@ struct HgsParams {
   /// what a short time budget needs.
   int initial = 10;
   /// Under a time limit, the initial population (and each restart's) stops growing (at >= 2
-  /// members) once its constructions have taken this fraction of the limit, so that a short budget goes to offspring (measured at
-  /// 1 s on lin318, k = 3: 10 constructed individuals took about half the budget). In [0, 1]; no effect without a time limit (the
-  /// iteration budget stays deterministic).
+  /// members) once its constructions have taken this fraction of the limit, so that a short
+  /// budget goes to offspring (measured at 1 s on lin318, k = 3: 10 constructed individuals took
+  /// about half the budget). In [0, 1]; no effect without a time limit (the iteration budget
+  /// stays deterministic).
   double initial_share = 0.15;
   /// Under a time limit, the seed solver (seed_solver) gets this fraction of the time left when it
-  /// starts (after the distance matrix).
-  /// Measured at 1 s on polygon maps (docs/RESULTS.md "Short budgets"): with the whole budget a
-  /// SOM-based seed cut short by the clock (cha02 at d = 30, k = 3: SOM stopped after ~35
-  /// epochs) returned tours 4x longer than GENIUS's and left hgs no offspring at all. In [0, 1];
-  /// no effect without a time limit.
-  double seed_share = 0.3;
+  /// starts (after the distance matrix). With all of it (1), a SOM-based seed cut short by the
+  /// clock returned tours 4x longer than GENIUS's and left hgs no offspring (cha02 at d = 30,
+  /// k = 3, 1 s); 0.3 cut off seeds that converge in time (potholes at 1 m, k = 3: mean of 5 seeds
+  /// 96.03 vs 95.00 with 0.5); docs/RESULTS.md "Short budgets". In [0, 1]; no effect without a
+  /// time limit.
+  double seed_share = 0.5;
   /// Generation size lambda: offspring added before survivor selection cuts back to mu,
   /// individuals, >= 1.
   int generation = 20;
