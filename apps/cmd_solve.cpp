@@ -26,7 +26,7 @@ namespace {
 struct SolveOptions {
   std::string path;
   int robots = 0;
-  std::string solver = "som-cc";
+  std::string solver = PlanRequest{}.solver;
   uint64_t seed = 1;
   std::optional<double> time_limit;
   std::string out, svg, png, frames, waypoints;

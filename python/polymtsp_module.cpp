@@ -372,8 +372,9 @@ PYBIND11_MODULE(_core, m) {
   });
   bind_problem(m);
   bind_plan(m);
-  m.def("plan", &py_plan, py::arg("problem"), py::arg("robots") = 0, py::kw_only(), py::arg("solver") = "som-cc",
-        py::arg("seed") = 1, py::arg("time_limit") = py::none(), py::arg("params") = py::none(),
+  m.def("plan", &py_plan, py::arg("problem"), py::arg("robots") = 0, py::kw_only(),
+        py::arg("solver") = polymtsp::PlanRequest{}.solver, py::arg("seed") = 1, py::arg("time_limit") = py::none(),
+        py::arg("params") = py::none(),
         "Plans routes for `robots` robots (polymtsp::plan): closed tours from the depot, or the Problem's fleet\n"
         "(robots 0 or its size). solver: a name from solvers();\n"
         "seed: same problem, request and seed give the same plan (without a time limit); time_limit: seconds (> 0);\n"

@@ -35,7 +35,9 @@ struct PlanRequest {
   /// k, 1 <= k <= number of goals. With a fleet (ProblemOptions::fleet) k must be its size; 0
   /// stands for that size.
   int robots = 1;
-  std::string solver = "som-cc";                     ///< a registry name (solvers::solver_names())
+  /// A registry name (solvers::solver_names()). The default solver of the library, the CLI's
+  /// `solve` and the Python module (one home): the paper's SOM-cc.
+  std::string solver = "som-cc";
   uint64_t seed = 1;                                 ///< same problem, request and seed: same plan (without a time limit)
   std::optional<double> time_limit;                  ///< seconds on the run's clock (> 0, finite); none: the solver's own rule
   nlohmann::json params = nlohmann::json::object();  ///< solver parameters by key (solvers::ParamSpec), others default
