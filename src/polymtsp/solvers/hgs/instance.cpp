@@ -15,19 +15,14 @@ double Instance::memory_mb(int ids) {
   return pairs * sizeof(float) / (1024.0 * 1024.0);
 }
 
-namespace {
-
-// Refuses a matrix above the project's memory limit before allocating it.
-void check_memory(int ids) {
-  const double need = Instance::memory_mb(ids), limit = problem::memory_limit_mb();
+void Instance::check_memory(int ids, std::string_view user) {
+  const double need = memory_mb(ids), limit = problem::memory_limit_mb();
   if (need > limit)
     throw InputError(fmt::format(
-        "problem too large for HGS: its distance matrix needs about {:.0f} MB ({} cities x {} x 4 bytes), above the limit "
+        "problem too large for {}: its distance matrix needs about {:.0f} MB ({} cities x {} x 4 bytes), above the limit "
         "of {:.0f} MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)",
-        need, ids, ids, limit));
+        user, need, ids, ids, limit));
 }
-
-}  // namespace
 
 std::optional<Instance> Instance::build(const paths::Oracle& oracle, double scale, int goals, std::vector<RobotSpec> fleet,
                                         int granularity, double penalty, const StopCondition& stop) {
@@ -42,7 +37,7 @@ std::optional<Instance> Instance::build(const paths::Oracle& oracle, double scal
   }
   const int m = oracle.city_count();
   ins.ids_ = m + 1;
-  check_memory(ins.ids_);
+  check_memory(ins.ids_, "HGS");
   const size_t w = static_cast<size_t>(ins.ids_);
   ins.dist_.assign(w * w, 0.0f);
   double longest = 0;

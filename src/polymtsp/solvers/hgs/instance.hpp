@@ -3,6 +3,7 @@
 // granular neighbour lists. Built once per run; `stop` is polled per matrix row.
 #include <cstddef>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "polymtsp/paths/oracle.hpp"
@@ -25,6 +26,9 @@ class Instance {
 
   /// Memory the matrix needs for `ids` oracle ids, MB.
   static double memory_mb(int ids);
+  /// Refuses (InputError naming `user`, e.g. "HGS") a matrix for `ids` oracle ids above the
+  /// project's memory limit, before anything is allocated. build() calls it for HGS.
+  static void check_memory(int ids, std::string_view user);
 
   int goals() const { return goals_; }  ///< goals are ids 1..goals()
   int robots() const { return static_cast<int>(fleet_.size()); }

@@ -1,12 +1,8 @@
 #include "polymtsp/solvers/polish/polish.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <random>
 
-#include "polymtsp/geometry/error.hpp"
-#include "polymtsp/problem/problem.hpp"
 #include "polymtsp/solvers/hgs/local_search.hpp"
 #include "polymtsp/solvers/hgs/params.hpp"
 
@@ -116,11 +112,7 @@ bool better_or_equal(const paths::Oracle& oracle, double scale, const std::vecto
 bool polish(const paths::Oracle& oracle, double scale, int goals, const std::vector<RobotSpec>& fleet, uint64_t seed,
             const StopCondition& stop, std::vector<std::vector<int>>& tours) {
   const int ids = oracle.city_count() + 1;
-  if (hgs::Instance::memory_mb(ids) > problem::memory_limit_mb())
-    throw InputError(fmt::format(
-        "problem too large for the polish (parameter polish): its distance matrix needs about {:.0f} MB ({} cities x {} x 4 "
-        "bytes), above the limit of {:.0f} MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)",
-        hgs::Instance::memory_mb(ids), ids, ids, problem::memory_limit_mb()));
+  hgs::Instance::check_memory(ids, "the polish (parameter polish)");
   // The HGS defaults: neighbour lists, battery-limit penalty, focus on the longest route.
   const hgs::HgsParams hp;
   const std::optional<hgs::Instance> ins = hgs::Instance::build(oracle, scale, goals, fleet, hp.granularity, hp.penalty, stop);
