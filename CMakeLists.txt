@@ -184,9 +184,16 @@ polymtsp_module(polymtsp_sensing
 polymtsp_module(polymtsp_bench
   SOURCES src/polymtsp/bench/suite.cpp src/polymtsp/bench/run_store.cpp src/polymtsp/bench/runner.cpp src/polymtsp/bench/report.cpp
   DEPS polymtsp_plan polymtsp_sensing polymtsp_viz)
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE POLYMTSP_GIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-target_compile_definitions(polymtsp_bench PRIVATE POLYMTSP_VERSION="${PROJECT_VERSION}+${POLYMTSP_GIT}")
+# The run records' version names the commit the binary was built from (generated at every
+# build, see the script), in a folder of its own so only polymtsp_bench sees it.
+set(POLYMTSP_COMMIT_HEADER ${PROJECT_BINARY_DIR}/generated_bench/polymtsp_build_commit.hpp)
+add_custom_target(polymtsp_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${POLYMTSP_COMMIT_HEADER} -DVERSION=${PROJECT_VERSION}
+          -P ${PROJECT_SOURCE_DIR}/cmake/polymtspBuildCommit.cmake
+  BYPRODUCTS ${POLYMTSP_COMMIT_HEADER}
+  COMMENT "polymtsp build commit" VERBATIM)
+add_dependencies(polymtsp_bench polymtsp_build_commit)
+target_include_directories(polymtsp_bench PRIVATE ${PROJECT_BINARY_DIR}/generated_bench)
 if(NOT (POLYMTSP_BUILD_APPS OR POLYMTSP_BUILD_TESTS OR POLYMTSP_BUILD_BENCH OR POLYMTSP_FUZZ OR POLYMTSP_INSTALL))
   # Embedded: the experiment layer is built only if the parent links it.
   set_target_properties(polymtsp_bench PROPERTIES EXCLUDE_FROM_ALL ON)

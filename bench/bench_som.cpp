@@ -3,6 +3,8 @@
 #include <time.h>
 
 #include <chrono>
+#include <fstream>
+#include <string>
 
 #include "bench_support.hpp"
 #include "polymtsp/io/load_problem.hpp"
@@ -21,6 +23,17 @@ static double cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+// Peak resident set of this process in MB since the last reset_peak_rss() (Linux VmHWM). The
+// benchmarks share one process, so each resets the peak first (clear_refs 5, Linux >= 4.0);
+// returns -1 where /proc does not offer it.
+static void reset_peak_rss() { std::ofstream("/proc/self/clear_refs") << "5"; }
+static double peak_rss_mb() {
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;  // kB
+  return -1;
+}
+
 static void BM_Som(benchmark::State& state, const char* rel, solvers::som::RingLength variant) {
   const int n = static_cast<int>(state.range(0)), k = static_cast<int>(state.range(1));
   const int threads = state.range(2) > 0 ? static_cast<int>(state.range(2)) : 1;
@@ -32,6 +45,7 @@ static void BM_Som(benchmark::State& state, const char* rel, solvers::som::RingL
   solvers::som::SomParams params;
   params.ring_length = variant;
   double prep = 0, som = 0, prep_cpu = 0, som_cpu = 0, L = 0, epochs = 0;
+  reset_peak_rss();
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = cpu_seconds();
@@ -54,6 +68,7 @@ static void BM_Som(benchmark::State& state, const char* rel, solvers::som::RingL
   state.counters["epochs_cpu_s"] = som_cpu;
   state.counters["epochs"] = epochs;
   state.counters["L"] = L;
+  state.counters["peak_rss_mb"] = peak_rss_mb();  // preprocessing and SOM (issue 16 item 5)
 }
 BENCHMARK_CAPTURE(BM_Som, cc_cha02_2108v, "maps/iron-harvest/cha02.txt", solvers::som::RingLength::CityTour)
     ->Args({570, 3, 1})
@@ -69,5 +84,16 @@ BENCHMARK_CAPTURE(BM_Som, cc_potholes, "maps/potholes.txt", solvers::som::RingLe
     ->Args({282, 3, 1})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
+// Growth with n on one map (issue 16 item 5): the same 2 108-vertex map, n random cities,
+// k = 3, one preprocessing thread. scripts/growth.sh turns these rows into a table and a plot.
+BENCHMARK_CAPTURE(BM_Som, cc_growth_cha02, "maps/iron-harvest/cha02.txt", solvers::som::RingLength::CityTour)
+    ->Args({100, 3, 1})
+    ->Args({200, 3, 1})
+    ->Args({500, 3, 1})
+    ->Args({1000, 3, 1})
+    ->Args({2000, 3, 1})
+    ->Args({5000, 3, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 BENCHMARK_MAIN();

@@ -7,7 +7,9 @@ PKGS=(build-essential cmake ninja-build pkg-config libgeos-dev nlohmann-json3-de
       python3-dev pybind11-dev python3-pybind11 python3-pytest python3-numpy chromium)
 # --ci adds the tools of the sanitizer and fuzzing jobs (clang with libFuzzer and sanitizer runtimes)
 # and of the Slurm campaign (scripts/slurm_smoke.sh: slurm-wlm, munge).
+# --docs adds gnuplot for the figures of docs/PERFORMANCE.md (scripts/growth.sh).
 if [ "${1:-}" = "--ci" ]; then PKGS+=(clang libclang-rt-14-dev slurm-wlm munge); fi
+if [ "${1:-}" = "--docs" ]; then PKGS+=(gnuplot-nox); fi
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

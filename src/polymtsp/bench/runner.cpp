@@ -25,10 +25,7 @@
 #include "polymtsp/problem/problem.hpp"
 #include "polymtsp/problem/solution.hpp"
 #include "polymtsp/sensing/sensor_placement.hpp"
-
-#ifndef POLYMTSP_VERSION
-#define POLYMTSP_VERSION "unknown"
-#endif
+#include "polymtsp_build_commit.hpp"  // POLYMTSP_VERSION, generated at build time
 
 namespace polymtsp::bench {
 
