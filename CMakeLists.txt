@@ -158,7 +158,7 @@ polymtsp_module(polymtsp_export
   DEPS polymtsp_problem yaml-cpp)
 
 polymtsp_module(polymtsp_solvers
-  SOURCES src/polymtsp/solvers/solver.cpp src/polymtsp/solvers/registry.cpp
+  SOURCES src/polymtsp/solvers/solver.cpp src/polymtsp/solvers/registry.cpp src/polymtsp/solvers/trace.cpp
           src/polymtsp/solvers/som/som.cpp
           src/polymtsp/solvers/som/som_solver.cpp src/polymtsp/solvers/polish/polish.cpp
           src/polymtsp/solvers/genius/geni.cpp src/polymtsp/solvers/genius/genius.cpp
@@ -183,6 +183,7 @@ polymtsp_module(polymtsp_sensing
 
 polymtsp_module(polymtsp_bench
   SOURCES src/polymtsp/bench/suite.cpp src/polymtsp/bench/run_store.cpp src/polymtsp/bench/runner.cpp src/polymtsp/bench/report.cpp
+          src/polymtsp/bench/time_to_target.cpp
   DEPS polymtsp_plan polymtsp_sensing polymtsp_viz)
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE POLYMTSP_GIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

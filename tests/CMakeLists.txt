@@ -3,7 +3,8 @@ find_package(GTest REQUIRED)
 add_executable(polymtsp_tests
   geometry_test.cpp io_test.cpp mesh_test.cpp paths_test.cpp solvers_test.cpp sensing_test.cpp genius_test.cpp bench_test.cpp
   outputs_test.cpp coords_test.cpp limits_test.cpp clearance_test.cpp solver_contract_test.cpp waypoints_test.cpp
-  grid_test.cpp problem_test.cpp viz_test.cpp hgs_test.cpp fleet_model_test.cpp fleet_solver_test.cpp som_polish_test.cpp)
+  grid_test.cpp problem_test.cpp viz_test.cpp hgs_test.cpp fleet_model_test.cpp fleet_solver_test.cpp som_polish_test.cpp
+  trace_test.cpp)
 target_include_directories(polymtsp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(polymtsp_tests PRIVATE
   POLYMTSP_DATA_DIR="${POLYMTSP_DATA_DIR}" POLYMTSP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

@@ -510,6 +510,15 @@ TEST(Runner, FleetRunsRecordMaxTimeAndFeasibility) {
     bool within = true;
     for (size_t r = 0; r < sol.tours.size(); ++r) within = within && sol.tours[r].length <= pr.fleet()[r].max_length;
     EXPECT_EQ(line["feasible"].get<bool>(), within) << key;
+    // The trace holds feasible solutions only; a feasible plan's ends at its max_time (speeds
+    // differ in f, so this is the route TIME, not L).
+    const auto trace = pb::trace_from_json(line, key);
+    if (within) {
+      ASSERT_FALSE(trace.empty()) << key;
+      EXPECT_EQ(trace.back().objective, line["max_time"].get<double>()) << key;
+    } else {
+      EXPECT_TRUE(trace.empty()) << key;  // lim: no plan within the battery exists
+    }
   }
   // Every closed tour through the cities is longer than lim's battery (the lower bound says so),
   // yet the plan is valid, recorded as infeasible with the excess.

@@ -54,6 +54,7 @@ Plan plan(const Problem& pr, const PlanRequest& rq) {
   // Null for the paper's fleet, stated or not: the solvers' single-depot path, the same plan.
   ctx.fleet = solvers::is_uniform(p.fleet) ? nullptr : &p.fleet;
   const solvers::SolveResult res = solver.solve(ctx, values);
+  const double solved_s = stop.elapsed();
   p.solver = solver.name;
   p.seed = rq.seed;
   p.robots = k;
@@ -71,6 +72,7 @@ Plan plan(const Problem& pr, const PlanRequest& rq) {
   if (!p.feasible) p.over_limit = problem::over_limit_message(pr, p.solution, p.fleet, "");
   p.max_length = p.solution.max_length();
   p.max_time = p.solution.max_time();
+  p.trace = solvers::finish_trace(res.trace, p.max_time, p.feasible, solved_s);
   p.total_length = p.solution.total_length();
   p.cq = p.solution.cq();
   p.tours = input_tours(pr, p.solution);

@@ -70,6 +70,9 @@ struct Plan {
   double time_s = 0;   ///< see the header comment: solve + path building, seconds
   double check_s = 0;  ///< validation + lower bound, seconds
   int iterations = 0;  ///< SOM: epochs; GENIUS: tabu iterations (the hybrid: both)
+  /// Best-so-far improvements (solvers/trace.hpp, finish_trace): seconds on the run's clock and
+  /// the longest route time; the last point is max_time when the plan is feasible. Not in plan.json.
+  std::vector<solvers::TracePoint> trace;
   solvers::SolveStatus status = solvers::SolveStatus::Converged;
   /// The tours in the Problem's terms (oracle ids, local frame): what plan_to_json and pictures use.
   problem::Solution solution;

@@ -14,6 +14,7 @@
 #include <set>
 
 #include "polymtsp/bench/run_store.hpp"
+#include "polymtsp/bench/time_to_target.hpp"
 #include "polymtsp/geometry/error.hpp"
 #include "polymtsp/io/load_problem.hpp"
 #include "polymtsp/problem/json_fields.hpp"
@@ -32,12 +33,16 @@ namespace {
 struct Run {
   nlohmann::json j;
   std::string key, problem, set, solver;
-  int k = 0, n = 0;
+  int k = 0, n = 0, trial = 0;
   double L = 0, CE = 0, CQ = 0, T = 0;
   double max_time = 0;  ///< the fleet objective, seconds (L for lines written before fleets)
   bool valid = false;
   bool feasible = true;  ///< within every robot's max_length
   bool fleet = false;    ///< the problem states its fleet (the line has "fleet")
+  /// The improvement trace (run_store.hpp trace_from_json); has_trace false for lines written
+  /// before traces existed, which the time-to-target output leaves out.
+  bool has_trace = false;
+  std::vector<solvers::TracePoint> trace;
 };
 
 using RunList = std::vector<const Run*>;
@@ -74,6 +79,7 @@ std::optional<Run> parse_run(const std::string& line) {
     r.solver = r.j.at("solver");
     r.k = json_int(r.j.at("k"), "k", 1, std::numeric_limits<int>::max());
     r.n = json_int(r.j.at("n"), "n", 0, std::numeric_limits<int>::max());
+    r.trial = r.j.value("trial", 0);
     r.valid = r.j.value("valid", false);
     r.fleet = r.j.contains("fleet");
     r.feasible = r.j.value("feasible", true);
@@ -112,12 +118,18 @@ RunSet read_runs(const std::vector<std::string>& dirs, ReportSummary& sum) {
     }
     for (const auto& f : run_files(d)) {
       bool torn = false;
-      for (const auto& line : complete_lines(f, &torn)) {
-        std::optional<Run> r = parse_run(line);
+      std::vector<int> numbers;
+      const std::vector<std::string> lines = complete_lines(f, &torn, &numbers);
+      for (size_t i = 0; i < lines.size(); ++i) {
+        std::optional<Run> r = parse_run(lines[i]);
         if (!r) {
           ++sum.malformed_lines;
           continue;
         }
+        // A line that parses but holds a bad trace is refused, not skipped: its run would
+        // silently drop out of (or distort) the time-to-target curves.
+        r->has_trace = r->j.contains("trace");
+        r->trace = trace_from_json(r->j, fmt::format("{}:{}", f.string(), numbers[i]));
         if (!file_of.emplace(r->key, f.string()).second) {  // recorded twice: keep the first
           if (sum.duplicates++ == 0) sum.first_duplicate = fmt::format("{} in {} and {}", r->key, file_of[r->key], f.string());
           continue;
@@ -414,6 +426,86 @@ std::string time_chart(const Groups& g, const fs::path& out) {
   return "## Time against problem size (Figure 8 style)\n\n![time vs n](time_vs_n.png)\n\n";
 }
 
+// The valid runs that carry a trace, as the time-to-target computation takes them; best-known
+// values only for runs without a fleet (they are lengths L, the objective only when speeds are 1).
+std::vector<TraceRun> trace_runs(const std::vector<Run>& runs) {
+  std::vector<TraceRun> out;
+  for (const auto& r : runs) {
+    if (!r.valid || !r.has_trace) continue;
+    TraceRun t{r.problem, r.solver, r.k, r.trial, std::nullopt, r.trace};
+    if (!r.fleet && r.j.contains("best_known") && r.j["best_known"].is_number()) t.best_known = r.j["best_known"].get<double>();
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+// The chart of one target: per solver, the fraction of its runs that reached it by time t, a
+// step curve from the earliest time any run reached it to the latest end of a trace (t_end).
+viz::ChartSpec target_chart(const std::vector<TargetEcdf>& ecdfs, double percent, double t_end) {
+  viz::ChartSpec chart;
+  chart.title = fmt::format("runs within {:g} % of the reference by time t", percent);
+  chart.x_label = "time t since the solve started [s] (log)";
+  chart.y_label = "fraction of runs";
+  chart.log_x = true;
+  chart.log_y = false;
+  chart.markers = false;
+  chart.y_min = 0;
+  chart.y_max = 1;
+  double t_lo = t_end;
+  for (const auto& e : ecdfs)
+    if (!e.times.empty()) t_lo = std::min(t_lo, e.times.front());
+  t_lo = std::max(t_lo, 1e-6);  // a log axis has no 0
+  for (const auto& e : ecdfs) {
+    viz::Series se;
+    se.label = e.solver;
+    se.points.emplace_back(t_lo, 0.0);
+    for (size_t i = 0; i < e.times.size(); ++i) {
+      const double t = std::max(e.times[i], t_lo);
+      se.points.emplace_back(t, static_cast<double>(i) / e.runs);
+      se.points.emplace_back(t, static_cast<double>(i + 1) / e.runs);
+    }
+    se.points.emplace_back(std::max(t_end, t_lo), static_cast<double>(e.times.size()) / e.runs);
+    chart.series.push_back(std::move(se));
+  }
+  return chart;
+}
+
+// The time by which half of the runs had reached the target ("–" when fewer than half did).
+std::string median_time(const TargetEcdf& e) {
+  const size_t half = static_cast<size_t>(e.runs + 1) / 2;
+  return half >= 1 && e.times.size() >= half ? fmt::format("{:.3f}", e.times[half - 1]) : "–";
+}
+
+// Time to target (issue 15 item 5): time_to_target.csv (one row per run and target) and per
+// target time_to_target_<P>pct.svg/.png. Returns the section; empty when no valid run has a trace.
+std::string time_to_target_section(const std::vector<Run>& runs, const fs::path& out) {
+  const std::vector<TraceRun> tr = trace_runs(runs);
+  const std::vector<TargetTime> rows = time_to_target(tr, kTargetPercents);
+  if (rows.empty()) return "";
+  write_text(out / "time_to_target.csv", time_to_target_csv(rows));
+  double t_end = 0;
+  for (const auto& r : tr)
+    if (!r.trace.empty()) t_end = std::max(t_end, r.trace.back().t);
+  std::string md =
+      "## Time to target\n\nPer problem and k the reference is its best-known value when the runs carry one, else the best "
+      "longest route time any run reached; a run reaches target P % when its improvement trace first gets to reference x (1 + "
+      "P / 100). Times are seconds since the solve started (preprocessing excluded). Runs without a trace (recorded before "
+      "traces existed) are left out. Per-run times: time_to_target.csv.\n\n"
+      "| target | solver | runs | reached | median time [s] |\n|---|---|---|---|---|\n";
+  std::string pictures;
+  for (double pct : kTargetPercents) {
+    const std::vector<TargetEcdf> ecdfs = target_ecdfs(rows, pct);
+    for (const auto& e : ecdfs)
+      md += fmt::format("| {:g} % | {} | {} | {} | {} |\n", pct, e.solver, e.runs, e.times.size(), median_time(e));
+    const std::string name = fmt::format("time_to_target_{:g}pct", pct);
+    const viz::ChartSpec chart = target_chart(ecdfs, pct, t_end);
+    viz::render_chart(chart, (out / (name + ".svg")).string(), viz::ImageFormat::Svg);
+    viz::render_chart(chart, (out / (name + ".png")).string(), viz::ImageFormat::Png);
+    pictures += fmt::format("![time to {:g} %]({}.png)\n\n", pct, name);
+  }
+  return md + "\n" + pictures;
+}
+
 // The problem a run line was solved on, rebuilt from its file with the line's robot radius and
 // depot rule (the preprocessing runs again).
 problem::Problem load_run_problem(const Run& run) {
@@ -493,6 +585,7 @@ ReportSummary write_report(const ReportOptions& opt) {
   md += best_known_table(g);
   md += fleet_table(g);
   md += time_chart(g, out);
+  md += time_to_target_section(rs.runs, out);
   if (opt.pictures) md += best_pictures(g, out);
   if (sum.invalid > 0) md += invalid_runs(rs.runs);
   sum.markdown_path = (out / "REPORT.md").string();

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -136,14 +137,48 @@ std::vector<fs::path> run_files(const fs::path& dir) {
   return files;
 }
 
-std::vector<std::string> complete_lines(const fs::path& file, bool* torn) {
+std::vector<std::string> complete_lines(const fs::path& file, bool* torn, std::vector<int>* numbers) {
   const std::string text = read_all(file);
   std::vector<std::string> lines;
+  if (numbers) numbers->clear();
   size_t a = 0;
-  for (size_t b; (b = text.find('\n', a)) != std::string::npos; a = b + 1)
-    if (b > a) lines.emplace_back(text, a, b - a);
+  int number = 0;
+  for (size_t b; (b = text.find('\n', a)) != std::string::npos; a = b + 1) {
+    ++number;
+    if (b == a) continue;
+    lines.emplace_back(text, a, b - a);
+    if (numbers) numbers->push_back(number);
+  }
   if (torn) *torn = a < text.size();
   return lines;
+}
+
+nlohmann::json trace_json(const std::vector<solvers::TracePoint>& trace) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& p : trace) j.push_back({p.t, p.objective});
+  return j;
+}
+
+std::vector<solvers::TracePoint> trace_from_json(const nlohmann::json& line, const std::string& where) {
+  std::vector<solvers::TracePoint> out;
+  if (!line.is_object() || !line.contains("trace")) return out;
+  const nlohmann::json& tr = line["trace"];
+  auto refuse = [&](const std::string& why) { throw InputError(fmt::format("{}: trace: {}", where, why)); };
+  if (!tr.is_array()) refuse("must be an array of [t, L] pairs");
+  for (size_t i = 0; i < tr.size(); ++i) {
+    const nlohmann::json& p = tr[i];
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+      refuse(fmt::format("point {} must be [t, L] with two numbers", i + 1));
+    const solvers::TracePoint tp{p[0].get<double>(), p[1].get<double>()};
+    if (!(std::isfinite(tp.t) && tp.t >= 0)) refuse(fmt::format("point {}: time must be a finite number >= 0", i + 1));
+    if (!(std::isfinite(tp.objective) && tp.objective > 0))
+      refuse(fmt::format("point {}: objective must be a finite number > 0", i + 1));
+    if (!out.empty() && tp.t < out.back().t) refuse(fmt::format("point {}: time goes back", i + 1));
+    if (!out.empty() && !(tp.objective < out.back().objective))
+      refuse(fmt::format("point {}: objective does not decrease", i + 1));
+    out.push_back(tp);
+  }
+  return out;
 }
 
 std::optional<std::string> run_key(const std::string& line) {

@@ -10,10 +10,13 @@
 // newline is a run being written (or torn by a kill) and counts for nobody.
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
+
+#include "polymtsp/solvers/trace.hpp"
 
 namespace polymtsp::bench {
 
@@ -24,8 +27,20 @@ std::string shard_file_name(int shard, int shards);
 std::vector<std::filesystem::path> run_files(const std::filesystem::path& dir);
 
 /// The complete (newline-terminated, non-empty) lines of a run file. *torn is set when the file
-/// ends in a line without its newline (that line is not returned).
-std::vector<std::string> complete_lines(const std::filesystem::path& file, bool* torn = nullptr);
+/// ends in a line without its newline (that line is not returned); *numbers, when given, gets
+/// each returned line's 1-based line number in the file (for messages).
+std::vector<std::string> complete_lines(const std::filesystem::path& file, bool* torn = nullptr,
+                                        std::vector<int>* numbers = nullptr);
+
+/// A run line's "trace" field (issue 15): [[t, L], ...], t seconds on the run's clock, L the
+/// longest route time (solvers/trace.hpp).
+nlohmann::json trace_json(const std::vector<solvers::TracePoint>& trace);
+
+/// The trace of run line `line` (empty when it has no "trace": lines written before traces
+/// existed). Throws InputError "WHERE: trace: ..." unless it is an array of [t, L] pairs of
+/// finite numbers with t >= 0 not decreasing and L > 0 strictly decreasing. `where` names the
+/// file and line ("runs.jsonl:3").
+std::vector<solvers::TracePoint> trace_from_json(const nlohmann::json& line, const std::string& where);
 
 /// The "key" of a run line; nullopt when the line is not a JSON object with a string key.
 std::optional<std::string> run_key(const std::string& line);

@@ -246,6 +246,7 @@ bool add_result(nlohmann::json& line, const problem::Problem& pr, const RunSpec&
     line["valid"] = valid;
     line["validation"] = p.validation.detail;
     line["lower_bound"] = p.lower_bound;
+    line["trace"] = trace_json(p.trace);
     nlohmann::json tours = nlohmann::json::array();
     for (const auto& t : p.tours) tours.push_back(t.cities);
     line["tours"] = tours;

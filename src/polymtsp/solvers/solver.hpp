@@ -12,6 +12,7 @@
 
 #include "polymtsp/paths/oracle.hpp"
 #include "polymtsp/solvers/robot_spec.hpp"
+#include "polymtsp/solvers/trace.hpp"
 
 namespace polymtsp::solvers {
 
@@ -55,6 +56,10 @@ struct SolveResult {
   /// GENIUS: largest route cost of the constructed start: route length / speed, map units per
   /// speed unit, plus the length-limit penalty (genius.cpp); uniform fleet: the longest tour.
   double start_objective = 0;
+  /// Best-so-far improvements on the run's clock (trace.hpp): hgs every new best individual,
+  /// GENIUS its construction (or start) and each tabu improvement, the hybrid both stages; SOM
+  /// none (the plan's final point is its one point).
+  Trace trace;
 };
 
 /// The fleet of a run as the solvers' own entry points take it (issue 14; robot_spec.hpp):

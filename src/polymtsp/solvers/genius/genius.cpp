@@ -178,6 +178,16 @@ struct Tours {
   }
   int longest() const { return static_cast<int>(std::max_element(cost.begin(), cost.end()) - cost.begin()); }
   double max_cost() const { return *std::max_element(cost.begin(), cost.end()); }
+  // Every route within its limit (O(k)); max_cost() is then the longest route time / scale.
+  bool feasible() const {
+    for (int r = 0; r < size(); ++r)
+      if (model->length(r, len[r], tours[r].size()) > model->routes[r].limit) return false;
+    return true;
+  }
+  // Adds this solution to `trace` when feasible: its longest time in seconds (x scale).
+  void record(Trace& trace, const StopCondition& stop, double scale) const {
+    if (feasible()) trace.record(stop.elapsed(), max_cost() * scale);
+  }
 };
 
 // The cities 1..n in a random (seeded) order: the construction's insertion order. Drawn even when
@@ -299,8 +309,9 @@ class TabuSearch {
   /// Iterates until t_max iterations in a row find no better largest route cost, max_iterations
   /// are done, every move is tabu, or `stop` expires (polled per iteration and per candidate city
   /// of an iteration: one iteration of genius-quality costs ~0.1 s at t = 2000). Returns
-  /// TimeLimit, IterationLimit or else Converged.
-  SolveStatus run(const StopCondition& stop, std::mt19937_64& rng) {
+  /// TimeLimit, IterationLimit or else Converged. Each better best goes into `trace` (scale:
+  /// world units per map unit, so that its points are seconds).
+  SolveStatus run(const StopCondition& stop, std::mt19937_64& rng, Trace& trace, double scale) {
     int no_improve = 0;
     while (no_improve < prm_.t_max && iterations_ < prm_.max_iterations && k_ > 1) {
       if (stop.expired()) return SolveStatus::TimeLimit;
@@ -312,6 +323,7 @@ class TabuSearch {
       if (L < best_L_ * (1 - 1e-12)) {
         best_L_ = L;
         best_ = s_;
+        best_.record(trace, stop, scale);
         no_improve = 0;
       } else {
         ++no_improve;
@@ -505,10 +517,12 @@ SolveResult solve(const paths::Oracle& oracle, int k, const GeniusParams& prm, c
   else
     built = construct(geni, order, stop, s);
   res.start_objective = s.max_cost();
+  s.record(res.trace, stop, scale);
   TabuSearch tabu(geni, prm, std::move(s));
-  res.status = built ? tabu.run(stop, rng) : SolveStatus::TimeLimit;
+  res.status = built ? tabu.run(stop, rng, res.trace, scale) : SolveStatus::TimeLimit;
   Tours best = tabu.best();
   if (!post_optimise(geni, best, stop)) res.status = SolveStatus::TimeLimit;
+  best.record(res.trace, stop, scale);
   res.iterations = static_cast<int>(tabu.iterations());
   res.tours = routes_of(model, best.tours);
   // A construction cut short by the limit finished by plain insertions can be worse than the

@@ -71,6 +71,7 @@ void Genetic::consider(const Individual& ind) {
   if (!best_ || better(ind, *best_, ins_.eps())) {
     best_ = ind;
     since_best_ = 0;
+    if (ind.feasible) trace_.record(stop_.elapsed(), ind.max_cost);
   } else {
     ++since_best_;
   }

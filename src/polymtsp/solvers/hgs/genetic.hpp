@@ -26,6 +26,10 @@ class Genetic {
   /// initial population, so the result is never worse than it.
   Individual run(SolveStatus& status, int& iterations, const std::vector<std::vector<int>>* seed = nullptr);
 
+  /// Every new best individual that is within the battery limits (the seed, the initial
+  /// population's, the offspring's), on the run's clock.
+  const Trace& trace() const { return trace_; }
+
   /// Split and local search of a giant tour (education). Sets stopped_ when the clock expired.
   Individual educate(const std::vector<int>& tour);
   /// Local search from given routes.
@@ -45,6 +49,7 @@ class Genetic {
   LocalSearch ls_;
   Population population_;
   std::optional<Individual> best_;
+  Trace trace_;
   int since_best_ = 0;
   bool stopped_ = false;
 };

@@ -128,17 +128,23 @@ SolveResult solve(const SolverContext& ctx, const HgsParams& params) {
   }
   Genetic ga(*ins, params, ctx.seed, ctx.stop, ctx.observer);
   std::vector<std::vector<int>> seed;
+  Trace seed_trace;
   // Every registry solver takes the fleet (issue 14), so the seed also serves fleets; SOM-cc's
   // length-limit repair often makes it the only feasible individual of a limited run.
   if (params.seed_solver != "none" && n <= params.seed_max_goals) {
     const SolverInfo& seeder = find_solver(params.seed_solver);
     const Observer quiet;  // the seed's epochs are not this run's iterations
+    const double seed_t0 = ctx.stop.elapsed();  // the seed's clock starts here
     const StopCondition seed_stop = ctx.stop.share_of_rest(params.seed_share);
     const SolverContext sub{ctx.oracle, ctx.scale, ctx.diagonal, ctx.robots, ctx.seed, seed_stop, quiet, ctx.goals, ctx.fleet};
-    seed = seeder.solve(sub, resolve_params(seeder, nlohmann::json::object())).tours;
+    SolveResult seeded = seeder.solve(sub, resolve_params(seeder, nlohmann::json::object()));
+    seed = std::move(seeded.tours);
+    seed_trace.append(seeded.trace, seed_t0);  // the seed solver's improvements are this run's too
   }
   const Individual best = ga.run(res.status, res.iterations, seed.empty() ? nullptr : &seed);
   res.tours = best.routes;
+  res.trace = std::move(seed_trace);
+  res.trace.append(ga.trace());
   // The penalty can leave the best individual just over a battery limit (measured: 0.24 m over 45 m
   // on suites/fleet.json potholes_limit, all seeds); the greedy repair moves goals to routes that
   // stay within their limits, and is a no-op without limits or when already feasible.

@@ -7,6 +7,7 @@ Individual Individual::from(const Routes& s) {
   ind.routes = s.all();
   ind.max_cost = s.max_cost();
   ind.total_cost = s.total_cost();
+  ind.feasible = s.within_limits();
   const size_t n = static_cast<size_t>(s.instance().goals()) + 1;
   ind.succ.assign(n, 0);
   ind.pred.assign(n, 0);

@@ -13,6 +13,7 @@ struct Individual {
   std::vector<std::vector<int>> routes;
   double max_cost = 0;          ///< longest route cost (time + penalty), s
   double total_cost = 0;        ///< sum of route costs, s
+  bool feasible = true;         ///< every route within its battery limit (max_cost is then a time)
   std::vector<int> succ, pred;  ///< per goal id; 0 marks a route end (start or end terminal)
 
   /// The individual of a local-search result.

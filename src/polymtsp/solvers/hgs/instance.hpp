@@ -48,6 +48,9 @@ class Instance {
     return length <= limit_[i] ? c : c + penalty_ * (length - limit_[i]) * time_per_length_[i];
   }
 
+  /// Whether a route of robot r of `length` map units is within its battery limit.
+  bool within_limit(int r, double length) const { return length <= limit_[static_cast<size_t>(r)]; }
+
   /// The goals nearest to goal g (at most `granularity`), nearest first.
   const std::vector<int>& neighbours(int g) const { return neighbours_[static_cast<size_t>(g)]; }
 

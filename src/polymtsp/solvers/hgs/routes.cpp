@@ -36,6 +36,12 @@ void Routes::refresh(int r) {
   cost_[static_cast<size_t>(r)] = ins_->cost(r, len);
 }
 
+bool Routes::within_limits() const {
+  for (int r = 0; r < count(); ++r)
+    if (!ins_->within_limit(r, length(r))) return false;
+  return true;
+}
+
 void Routes::set_route(int r, std::vector<int> goals) {
   routes_[static_cast<size_t>(r)] = std::move(goals);
   changed_[static_cast<size_t>(r)] = ++clock_;

@@ -43,6 +43,8 @@ class Routes {
   /// The costliest route other than a and b (-1 when there is none).
   double max_cost_except(int a, int b) const;
   int longest() const { return top_[0]; }
+  /// Every route within its robot's battery limit (O(k)); max_cost() is then the longest route time.
+  bool within_limits() const;
   /// A route without goals, or -1.
   int empty_route() const;
 

@@ -17,6 +17,9 @@ SolveResult solve_som_cc_genius(const SolverContext& ctx, const ParamValues& v) 
   SolveResult res =
       genius::solve(ctx.oracle, ctx.robots, gp, ctx.stop, ctx.seed, &first.tours, {ctx.goals, ctx.fleet}, ctx.scale);
   res.iterations += first.iterations;
+  Trace trace = first.trace;  // one clock for both stages
+  trace.append(res.trace);
+  res.trace = std::move(trace);
   return res;
 }
 }  // namespace
