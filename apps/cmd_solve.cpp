@@ -196,9 +196,20 @@ int cmd_solve(SolveOptions& so) {
   if (so.progress || !so.quiet) po.progress = preprocess_progress(so.progress);
   const problem::Problem pr = io::problem_from_file(std::move(file), po, so.co.cities);
   std::vector<viz::Frame> frames;  // for DIR/frames.json, written with the pictures
+  // hgs reports every offspring (thousands per second on small problems): its progress line is
+  // printed when the best plan improves, else at most once a second.
+  double printed_best = -1, printed_at = -1;
   rq.observer = [&](const solvers::Snapshot& s) {
-    if (so.progress)
+    if (so.progress && s.rings) {
       fmt::print(stderr, "epoch {:3d}  G = {:.4g}  error = {:.6g}  ({:.2f} s)\n", s.iteration, s.gain, s.error, s.elapsed_s);
+    } else if (so.progress && (s.best != printed_best || s.elapsed_s - printed_at >= 1.0)) {
+      printed_best = s.best;
+      printed_at = s.elapsed_s;
+      if (s.best >= 0)
+        fmt::print(stderr, "iteration {:6d}  best = {:.6g}  ({:.2f} s)\n", s.iteration, s.best, s.elapsed_s);
+      else
+        fmt::print(stderr, "iteration {:6d}  no plan within the battery limits yet  ({:.2f} s)\n", s.iteration, s.elapsed_s);
+    }
     if (outs.enabled(frames_id) && s.rings)
       outs.write_to_directory(frames_id, fmt::format("epoch_{:03d}.png", s.iteration),
                               viz::render_picture(frame_scene(pr, pb, so.solver, s), viz::ImageFormat::Png, so.width));

@@ -105,5 +105,15 @@ out=$("$BIN" info "$name.txt" --json) || bad "$CASE: info --json exit $?"
 "$BIN" solve "sensed_$name.txt" -k 2 -q --out plan2.json || bad "$CASE: solve of the sensed problem exit $?"
 grep -q '"problem": "caf\\\\xE9_d5"' plan2.json || bad "$CASE: sensed NAME not escaped: $(grep problem plan2.json)"
 
+CASE="progress lines"  # SOM: one line per epoch; hgs: its best so far, never a SOM gain or error
+rm -f ./*.json ./*.txt ./*.svg ./*.png
+solve --solver hgs --iterations 50 --progress --out p.json 2> err.txt || bad "$CASE: hgs exit $?"
+grep -q '^iteration  *[0-9]*  best = ' err.txt || bad "$CASE: no hgs best line: $(head -c 300 err.txt)"
+grep -q 'G = ' err.txt && bad "$CASE: hgs printed a SOM line: $(grep -m1 'G = ' err.txt)"
+awk '/^iteration/ { b = $4 + 0; if (seen && b > last) exit 1; last = b; seen = 1 }' err.txt ||
+  bad "$CASE: hgs best went up: $(grep '^iteration' err.txt | tr '\n' '|')"
+solve --solver som-cc --progress --out p.json 2> err.txt || bad "$CASE: som-cc exit $?"
+grep -q '^epoch  *1  G = ' err.txt || bad "$CASE: no SOM epoch line: $(head -c 300 err.txt)"
+
 [[ $fail -eq 0 ]] && echo "outputs ok"
 exit $fail

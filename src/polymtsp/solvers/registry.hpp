@@ -59,6 +59,9 @@ struct Snapshot {
   const std::vector<std::vector<paths::Node>>* rings = nullptr;
   double gain = 0;   ///< SOM: gain G of the epoch
   double error = 0;  ///< SOM: the epoch's error (world units)
+  /// Search solvers (hgs): objective of the best plan so far within every battery limit, the
+  /// longest route time (s; the longest length for a uniform fleet); < 0 when there is none.
+  double best = -1;
 };
 using Observer = std::function<void(const Snapshot&)>;
 

@@ -114,6 +114,7 @@ Individual Genetic::run(SolveStatus& status, int& iterations, const std::vector<
         Snapshot snap;
         snap.iteration = iterations + 1;
         snap.elapsed_s = stop_.elapsed();
+        if (best_ && best_->feasible) snap.best = best_->max_cost;  // the trace's objective
         observer_(snap);
       }
       if (since_best_ >= params_.restart_after) {
