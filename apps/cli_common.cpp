@@ -62,7 +62,7 @@ std::optional<grid::GridMap> picture_grid(const std::string& path, const io::Map
 
 // Preprocessing progress on stderr. On a terminal: one updating line per stage, shown once a
 // stage has run for a second (small maps stay silent). Otherwise, with --progress (verbose):
-// a line per 10 % step. Silent when neither.
+// a line per 10 % step (one line for the one-step stages). Silent when neither.
 paths::ProgressFn preprocess_progress(bool verbose) {
   const bool tty = isatty(2) != 0;
   if (!tty && !verbose) return {};
@@ -82,7 +82,7 @@ paths::ProgressFn preprocess_progress(bool verbose) {
       st->decile = -1;
     }
     const double secs = std::chrono::duration<double>(now - st->t0).count();
-    const char* name = stage == paths::PreprocessStage::VisibilityGraph ? "visibility graph" : "distance fields";
+    const char* name = paths::stage_name(stage);
     const int pct = total > 0 ? static_cast<int>(100LL * done / total) : 100;
     // A stage's last line also gives the process's peak resident memory so far.
     std::string peak;
@@ -96,7 +96,7 @@ paths::ProgressFn preprocess_progress(bool verbose) {
       st->shown = true;
       fmt::print(stderr, "\rpreprocessing: {} {:3d} % ({}/{}, {:.1f} s{})", name, pct, done, total, secs, peak);
       if (done == total) fmt::print(stderr, "\n");
-    } else if (verbose && pct / 10 != st->decile) {
+    } else if (verbose && pct / 10 != st->decile && (total > 1 || done == total)) {  // one-step stages: their end
       st->decile = pct / 10;
       fmt::print(stderr, "preprocessing: {} {:3d} % ({}/{}, {:.1f} s{})\n", name, pct, done, total, secs, peak);
     }

@@ -184,7 +184,9 @@ int cmd_solve(SolveOptions& so) {
   const int frames_id = outs.add_directory("--frames", so.frames);
   const WaypointsOutput waypoints(outs, so.waypoints);
   std::FILE* report = report_stream(outs);
-  io::MapFile file = read_map(so.path, so.co);
+  const paths::ProgressFn progress = so.progress || !so.quiet ? preprocess_progress(so.progress) : paths::ProgressFn{};
+  io::MapFile file;
+  paths::run_stage(progress, paths::PreprocessStage::ReadMap, [&] { file = read_map(so.path, so.co); });
   print_warnings(file);
   PictureBase pb;
   pb.unit = world_unit(file);
@@ -193,7 +195,7 @@ int cmd_solve(SolveOptions& so) {
   if (outs.enabled(svg_id) || outs.enabled(png_id) || outs.enabled(frames_id)) pb.grid = picture_grid(so.path, file, so.co);
   problem::ProblemOptions po = so.co.to_problem();
   po.fleet = std::move(fleet);
-  if (so.progress || !so.quiet) po.progress = preprocess_progress(so.progress);
+  po.progress = progress;
   const problem::Problem pr = io::problem_from_file(std::move(file), po, so.co.cities);
   std::vector<viz::Frame> frames;  // for DIR/frames.json, written with the pictures
   rq.observer = [&](const solvers::Snapshot& s) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
 
 #include "polymtsp/geometry/error.hpp"
@@ -186,8 +187,8 @@ TEST(VisibilityIndex, DenseAndSparseLookupsAgreeAndAreSound) {
   }
 }
 
-// Preprocessing progress: both stages report, done never decreases within a stage, and each
-// stage ends with done == total (whatever the thread count).
+// Preprocessing progress: the oracle's stages report in order, done never decreases within a
+// stage, and each stage ends with done == total once (whatever the thread count).
 TEST(Geodesic, PreprocessingProgressReportsBothStagesToTheEnd) {
   const mesh::Environment env(polymtsp::testing::random_domain(7, 4));
   const auto cities = random_free_points(env.domain(), 40, 7);
@@ -196,19 +197,22 @@ TEST(Geodesic, PreprocessingProgressReportsBothStagesToTheEnd) {
     const GeodesicOracle g(env, cities, threads,
                            [&](paths::PreprocessStage s, int done, int total) { calls.emplace_back(s, done, total); });
     ASSERT_FALSE(calls.empty());
-    int last_done[2] = {-1, -1}, ends[2] = {0, 0};
+    std::map<paths::PreprocessStage, int> last_done, ends;
     for (const auto& [s, done, total] : calls) {
-      const int k = static_cast<int>(s);
-      ASSERT_GE(done, last_done[k]);
+      if (last_done.count(s)) {
+        ASSERT_GE(done, last_done[s]);
+      }
       ASSERT_LE(done, total);
-      last_done[k] = done;
-      if (done == total) ++ends[k];
+      last_done[s] = done;
+      if (done == total) ++ends[s];
     }
-    EXPECT_EQ(ends[0], 1);
-    EXPECT_EQ(ends[1], 1);
+    for (auto s : {paths::PreprocessStage::VisibilityGraph, paths::PreprocessStage::GraphIndex,
+                   paths::PreprocessStage::FieldSetup, paths::PreprocessStage::DistanceFields,
+                   paths::PreprocessStage::FieldChecks})
+      EXPECT_EQ(ends[s], 1) << paths::stage_name(s);
+    EXPECT_EQ(ends.size(), 5u);
     EXPECT_EQ(std::get<0>(calls.front()), paths::PreprocessStage::VisibilityGraph);
-    EXPECT_EQ(std::get<0>(calls.back()), paths::PreprocessStage::DistanceFields);
-    EXPECT_EQ(std::get<1>(calls.back()), 40);
+    EXPECT_EQ(std::get<0>(calls.back()), paths::PreprocessStage::FieldChecks);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -283,4 +284,76 @@ TEST(FromPolygon, BadInputsNameTheFieldWithTheFileMessages) {
               (void)problem::Problem::from_points({{0, 0}, {2e14, 1}});
             }),
             "the coordinates span 2e+14 map units; at most 1.5e+14 is supported");
+}
+
+// Issue 16 item 3: --progress reports every preprocessing stage of a map problem once, in the
+// order of PreprocessStage, each in one block from 0 done to total done with non-negative
+// times, and the stages cover the preprocessing (little time outside them). Results do not
+// depend on the thread count.
+TEST(Problem, ProgressReportsEveryStageOnceInOrder) {
+  // A 6 x 6 grid of pentagons, cities on free grid corners (scripts/make_large_map.py's shape).
+  const int G = 6;
+  Ring border{{-1, -1}, {G + 1.0, -1}, {G + 1.0, G + 1.0}, {-1, G + 1.0}};
+  std::vector<Ring> holes;
+  std::vector<Point> cities;
+  for (int i = 0; i < G; ++i)
+    for (int j = 0; j < G; ++j) {
+      Ring h;
+      for (int k = 0; k < 5; ++k) {
+        const double a = 2 * M_PI * k / 5 + 0.3 * (i + j), r = 0.2 + 0.03 * ((i * 7 + j * 3 + k) % 7);
+        h.push_back({i + 0.5 + r * std::cos(a), j + 0.5 + r * std::sin(a)});
+      }
+      holes.push_back(h);
+    }
+  for (int i = 0; i <= G; ++i)
+    for (int j = 0; j <= G; j += 2) cities.push_back({static_cast<double>(i), static_cast<double>(j)});
+  using Clock = std::chrono::steady_clock;
+  std::vector<double> first_city_row;
+  for (int threads : {1, 2}) {
+    SCOPED_TRACE(threads);
+    struct Call {
+      paths::PreprocessStage stage;
+      int done, total;
+      Clock::time_point at;
+    };
+    std::vector<Call> calls;
+    problem::ProblemOptions opt;
+    opt.threads = threads;
+    opt.progress = [&](paths::PreprocessStage s, int done, int total) { calls.push_back({s, done, total, Clock::now()}); };
+    const auto t0 = Clock::now();
+    const problem::Problem pr = problem::Problem::from_polygon(border, holes, cities, opt);
+    const double total_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    // Blocks of consecutive calls of one stage.
+    std::vector<paths::PreprocessStage> order;
+    double in_stages = 0;
+    size_t b = 0;
+    while (b < calls.size()) {
+      size_t e = b;
+      while (e + 1 < calls.size() && calls[e + 1].stage == calls[b].stage) ++e;
+      order.push_back(calls[b].stage);
+      EXPECT_EQ(calls[b].done, 0) << paths::stage_name(calls[b].stage);
+      EXPECT_EQ(calls[e].done, calls[e].total) << paths::stage_name(calls[b].stage);
+      for (size_t i = b; i < e; ++i) {
+        EXPECT_LE(calls[i].done, calls[i + 1].done);
+        EXPECT_LT(calls[i].done, calls[i].total);  // only the block's last call says done
+      }
+      const double secs = std::chrono::duration<double>(calls[e].at - calls[b].at).count();
+      EXPECT_GE(secs, 0.0);
+      in_stages += secs;
+      b = e + 1;
+    }
+    // Every stage but ReadMap (the CLI's) exactly once, in the enum's order.
+    std::vector<paths::PreprocessStage> want;
+    for (int s = static_cast<int>(paths::PreprocessStage::FreeSpace); s <= static_cast<int>(paths::PreprocessStage::FieldChecks);
+         ++s)
+      want.push_back(static_cast<paths::PreprocessStage>(s));
+    EXPECT_EQ(order, want);
+    EXPECT_GE(in_stages, 0.5 * total_s) << "stages cover " << in_stages << " s of " << total_s << " s";
+    std::vector<double> row;
+    for (int j = 0; j < pr.size(); ++j) row.push_back(pr.oracle().city_distance(1, j));
+    if (first_city_row.empty())
+      first_city_row = row;
+    else
+      EXPECT_EQ(row, first_city_row);
+  }
 }

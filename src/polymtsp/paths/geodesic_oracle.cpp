@@ -102,6 +102,21 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
+const char* stage_name(PreprocessStage stage) {
+  switch (stage) {
+    case PreprocessStage::ReadMap: return "reading the map";
+    case PreprocessStage::FreeSpace: return "free space and convex cells";
+    case PreprocessStage::Depot: return "depot";
+    case PreprocessStage::GraphEstimate: return "memory estimate";
+    case PreprocessStage::VisibilityGraph: return "visibility graph";
+    case PreprocessStage::GraphIndex: return "graph index";
+    case PreprocessStage::FieldSetup: return "field memory";
+    case PreprocessStage::DistanceFields: return "distance fields";
+    case PreprocessStage::FieldChecks: return "connectivity and move bounds";
+  }
+  return "?";
+}
+
 namespace {
 double exact_field_bytes(int vertices, int cities) {
   return static_cast<double>(cities) * (static_cast<double>(vertices) + cities) * (sizeof(double) + sizeof(int));
@@ -163,10 +178,6 @@ GeodesicOracle::GeodesicOracle(const mesh::Environment& env, std::vector<Point> 
   V_ = env.partition().vertex_count();
   n_ = static_cast<int>(cities_.size());
   N_ = V_ + n_;
-  city_cells_ = std::make_unique<CityCells>(env, cities_);
-  for (int i = 0; i < n_; ++i)
-    if (city_cells_->cell_of(i) < 0)
-      throw InputError(fmt::format("city {} at ({}, {}) is outside the free space", i, cities_[i].x, cities_[i].y));
   stats_.threads = resolve_threads(threads);
   auto t0 = std::chrono::steady_clock::now();
   build_graph(stats_.threads);
@@ -174,6 +185,13 @@ GeodesicOracle::GeodesicOracle(const mesh::Environment& env, std::vector<Point> 
   t0 = std::chrono::steady_clock::now();
   build_fields(stats_.threads, layout ? *layout : field_layout(V_, n_));
   stats_.fields_seconds = seconds_since(t0);
+  run_stage(progress_, PreprocessStage::FieldChecks, [&] {
+    check_connected();
+    build_move_bounds();
+  });
+}
+
+void GeodesicOracle::check_connected() const {
   for (int i = 1; i < n_; ++i)
     if (!std::isfinite(field(0, V_ + i)))
       throw InputError(fmt::format("city {} at ({}, {}) is not reachable from city 0", i, cities_[i].x, cities_[i].y));
@@ -187,13 +205,16 @@ GeodesicOracle::GeodesicOracle(const mesh::Environment& env, std::vector<Point> 
             fmt::format("no path found from city {} at ({}, {}) to city {} at ({}, {}): the map is numerically "
                         "degenerate (coordinates too large for its detail?)",
                         i, cities_[i].x, cities_[i].y, j, cities_[j].x, cities_[j].y));
-  build_move_bounds();
 }
 
 GeodesicOracle::~GeodesicOracle() = default;
 
 void GeodesicOracle::build_graph(int threads) {
   const auto& P = env_->partition();
+  city_cells_ = std::make_unique<CityCells>(*env_, cities_);
+  for (int i = 0; i < n_; ++i)
+    if (city_cells_->cell_of(i) < 0)
+      throw InputError(fmt::format("city {} at ({}, {}) is outside the free space", i, cities_[i].x, cities_[i].y));
   std::vector<std::vector<std::pair<int, double>>> adj(N_);
   std::vector<std::unique_ptr<VisibilityExpander>> ex;
   for (int t = 0; t < threads; ++t) ex.push_back(std::make_unique<VisibilityExpander>(*env_, cities_, *city_cells_));
@@ -216,7 +237,14 @@ void GeodesicOracle::build_graph(int threads) {
       },
       [&](int done) { tick(done); });
   tick.finish();
+  run_stage(progress_, PreprocessStage::GraphIndex, [&] { index_graph(std::move(adj), std::move(cones)); });
+}
+
+void GeodesicOracle::index_graph(std::vector<std::vector<std::pair<int, double>>> adj,
+                                 std::vector<std::vector<ConeRecord>> cones) {
+  const auto& P = env_->partition();
   vis_index_ = std::make_unique<VisibilityIndex>(P.cell_count(), node_points_, cones);
+  cones = {};  // the records are in the index now
   stats_.cone_entries = static_cast<long long>(vis_index_->entries());
   adj_start_.assign(N_ + 1, 0);
   adj_relay_end_.assign(N_, 0);
@@ -352,7 +380,7 @@ void GeodesicOracle::store_compact(int c, const double* dist, const uint16_t* co
   std::copy(code, code + N_, &pcode_[static_cast<size_t>(c) * N_]);
 }
 
-void GeodesicOracle::build_fields(int threads, FieldLayout layout) {
+void GeodesicOracle::allocate_fields(FieldLayout layout) {
   layout_ = layout;
   if (layout_ == FieldLayout::Compact) {
     int max_in = 0;
@@ -371,6 +399,11 @@ void GeodesicOracle::build_fields(int threads, FieldLayout layout) {
     dist_.assign(static_cast<size_t>(n_) * N_, kInf);
     pred_.assign(static_cast<size_t>(n_) * N_, -1);
   }
+}
+
+void GeodesicOracle::build_fields(int threads, FieldLayout layout) {
+  run_stage(progress_, PreprocessStage::FieldSetup, [&] { allocate_fields(layout); });
+  const bool compact = layout_ == FieldLayout::Compact;
   struct Work {
     DijkstraScratch heap;
     std::vector<double> dist;  // Compact: the run's doubles before storing

@@ -33,12 +33,37 @@ struct GeodesicStats {
   int threads = 1;
 };
 
-/// Preprocessing stages reported to a ProgressFn.
-enum class PreprocessStage { VisibilityGraph, DistanceFields };
+/// Preprocessing stages reported to a ProgressFn, in the order they run. Together they cover the
+/// preprocessing of a map problem (problem::Problem::from_input and the GeodesicOracle); only
+/// ReadMap is reported by the caller that reads the file (the CLI), before the others.
+enum class PreprocessStage {
+  ReadMap,          ///< reading and parsing the map file (reported by the caller)
+  FreeSpace,        ///< validation, inflation by the robot radius, components, convex partition, locator
+  Depot,            ///< the center depot (paper §6)
+  GraphEstimate,    ///< the memory check: field bytes and the sampled visibility-graph estimate
+  VisibilityGraph,  ///< cities' cells and the tangent visibility edges of every source
+  GraphIndex,       ///< the cone index and the graph's edge arrays
+  FieldSetup,       ///< allocating the distance fields (and the compact layout's in-lists)
+  DistanceFields,   ///< one Dijkstra per city
+  FieldChecks,      ///< every city pair connected, and the move bounds of the SOM
+};
+
+/// Name of a stage as the CLI prints it ("visibility graph").
+const char* stage_name(PreprocessStage stage);
 
 /// Progress of a preprocessing stage: `done` of `total` items (sources of the visibility graph,
-/// cities' distance fields). Called at most once per whole percent, from one thread at a time.
+/// cities' distance fields; 1 for the stages that are one step). Every stage reports 0 done when
+/// it starts and total done once when it ends, at most once per whole percent in between, from
+/// one thread at a time.
 using ProgressFn = std::function<void(PreprocessStage stage, int done, int total)>;
+
+/// Runs body() as one-step stage `stage`: reports (stage, 0, 1) before and (stage, 1, 1) after.
+template <class Body>
+void run_stage(const ProgressFn& progress, PreprocessStage stage, Body&& body) {
+  if (progress) progress(stage, 0, 1);
+  body();
+  if (progress) progress(stage, 1, 1);
+}
 
 /// Size of the visibility graph and its cone index (GeodesicOracle's preprocessing), estimated
 /// before building them: the expansions from a deterministic sample of the sources (reflex
@@ -159,7 +184,11 @@ class GeodesicOracle final : public Oracle {
 
  private:
   void build_graph(int threads);
+  // The cone index and the CSR edge arrays from the per-source lists (consumed).
+  void index_graph(std::vector<std::vector<std::pair<int, double>>> adj, std::vector<std::vector<ConeRecord>> cones);
+  void check_connected() const;  // every city pair has a finite distance (throws InputError)
   void build_fields(int threads, FieldLayout layout);
+  void allocate_fields(FieldLayout layout);  // sets layout_ (Compact may fall back to Exact)
   void build_move_bounds();
   struct DijkstraScratch;
   // code (optional): also writes each reached node's PredRow code (position of pred in in_from_).

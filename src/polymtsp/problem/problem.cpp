@@ -402,7 +402,7 @@ FleetIds fleet_ids(const Fleet& fleet, const ProblemInput& in, const OracleCitie
 std::unique_ptr<paths::Oracle> build_oracle(const mesh::Environment* env, const std::vector<Point>& points,
                                             geometry::Metric metric, const ProblemOptions& opt) {
   if (!env) return std::make_unique<paths::EuclideanOracle>(points, metric);
-  check_memory(*env, points);
+  paths::run_stage(opt.progress, paths::PreprocessStage::GraphEstimate, [&] { check_memory(*env, points); });
   try {
     return std::make_unique<paths::GeodesicOracle>(*env, points, opt.threads, opt.progress);
   } catch (const InputError& e) {
@@ -497,13 +497,18 @@ Problem Problem::from_input(ProblemInput in, const ProblemOptions& opt) {
   Problem pr;
   pr.scale_ = in.scale;
   if (in.has_map) {
-    MapPart m = build_map(in, dc, radius);
+    MapPart m;
+    paths::run_stage(opt.progress, paths::PreprocessStage::FreeSpace, [&] { m = build_map(in, dc, radius); });
     pr.env_ = std::move(m.env);
     pr.original_ = std::move(m.original);
     pr.components_ = m.components;
     pr.robot_radius_ = radius;
   }
-  OracleCities oc = oracle_cities(in, dc, pr.env_.get());
+  OracleCities oc;
+  if (pr.env_ && dc.rule == DepotRule::Center)
+    paths::run_stage(opt.progress, paths::PreprocessStage::Depot, [&] { oc = oracle_cities(in, dc, pr.env_.get()); });
+  else
+    oc = oracle_cities(in, dc, pr.env_.get());
   pr.goals_ = static_cast<int>(oc.points.size()) - 1;
   if (opt.fleet) {
     FleetIds ids = fleet_ids(*opt.fleet, in, oc, pr.env_.get(), pr.original_.get(), radius);
