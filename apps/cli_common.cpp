@@ -60,6 +60,16 @@ std::optional<grid::GridMap> picture_grid(const std::string& path, const io::Map
   return grid::import_grid_map(io::read_text_file(path), path, co.grid_options());
 }
 
+namespace {
+// User + system CPU seconds of the process so far (every thread).
+double process_cpu_seconds() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  auto secs = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return secs(ru.ru_utime) + secs(ru.ru_stime);
+}
+}  // namespace
+
 // Preprocessing progress on stderr. On a terminal: one updating line per stage, shown once a
 // stage has run for a second (small maps stay silent). Otherwise, with --progress (verbose):
 // a line per 10 % step (one line for the one-step stages). Silent when neither.
@@ -68,6 +78,7 @@ paths::ProgressFn preprocess_progress(bool verbose) {
   if (!tty && !verbose) return {};
   struct State {
     std::chrono::steady_clock::time_point t0;
+    double cpu0 = 0;  // process CPU seconds (all threads) at the stage's start
     int stage = -1;  // stage of the last call
     bool shown = false;
     int decile = -1;  // last 10 % step printed (non-terminal)
@@ -78,18 +89,21 @@ paths::ProgressFn preprocess_progress(bool verbose) {
     if (static_cast<int>(stage) != st->stage) {  // a new stage starts its own clock
       st->stage = static_cast<int>(stage);
       st->t0 = now;
+      st->cpu0 = process_cpu_seconds();
       st->shown = false;
       st->decile = -1;
     }
     const double secs = std::chrono::duration<double>(now - st->t0).count();
     const char* name = paths::stage_name(stage);
     const int pct = total > 0 ? static_cast<int>(100LL * done / total) : 100;
-    // A stage's last line also gives the process's peak resident memory so far.
+    // A stage's last line also gives its CPU seconds (all threads) and the process's peak
+    // resident memory so far.
     std::string peak;
     if (done == total) {
       rusage ru{};
       getrusage(RUSAGE_SELF, &ru);
-      peak = fmt::format(", peak RSS {:.0f} MB", static_cast<double>(ru.ru_maxrss) / 1024.0);
+      peak = fmt::format(", {:.1f} s CPU, peak RSS {:.0f} MB", process_cpu_seconds() - st->cpu0,
+                         static_cast<double>(ru.ru_maxrss) / 1024.0);
     }
     if (tty) {
       if (!st->shown && secs < 1.0) return;

@@ -206,9 +206,9 @@ TEST(Geodesic, PreprocessingProgressReportsBothStagesToTheEnd) {
       last_done[s] = done;
       if (done == total) ++ends[s];
     }
-    for (auto s : {paths::PreprocessStage::VisibilityGraph, paths::PreprocessStage::GraphIndex,
-                   paths::PreprocessStage::FieldSetup, paths::PreprocessStage::DistanceFields,
-                   paths::PreprocessStage::FieldChecks})
+    for (auto s :
+         {paths::PreprocessStage::VisibilityGraph, paths::PreprocessStage::GraphIndex, paths::PreprocessStage::FieldSetup,
+          paths::PreprocessStage::DistanceFields, paths::PreprocessStage::FieldChecks})
       EXPECT_EQ(ends[s], 1) << paths::stage_name(s);
     EXPECT_EQ(ends.size(), 5u);
     EXPECT_EQ(std::get<0>(calls.front()), paths::PreprocessStage::VisibilityGraph);

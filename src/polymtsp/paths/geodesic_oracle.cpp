@@ -104,15 +104,24 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 const char* stage_name(PreprocessStage stage) {
   switch (stage) {
-    case PreprocessStage::ReadMap: return "reading the map";
-    case PreprocessStage::FreeSpace: return "free space and convex cells";
-    case PreprocessStage::Depot: return "depot";
-    case PreprocessStage::GraphEstimate: return "memory estimate";
-    case PreprocessStage::VisibilityGraph: return "visibility graph";
-    case PreprocessStage::GraphIndex: return "graph index";
-    case PreprocessStage::FieldSetup: return "field memory";
-    case PreprocessStage::DistanceFields: return "distance fields";
-    case PreprocessStage::FieldChecks: return "connectivity and move bounds";
+    case PreprocessStage::ReadMap:
+      return "reading the map";
+    case PreprocessStage::FreeSpace:
+      return "free space and convex cells";
+    case PreprocessStage::Depot:
+      return "depot";
+    case PreprocessStage::GraphEstimate:
+      return "memory estimate";
+    case PreprocessStage::VisibilityGraph:
+      return "visibility graph";
+    case PreprocessStage::GraphIndex:
+      return "graph index";
+    case PreprocessStage::FieldSetup:
+      return "field memory";
+    case PreprocessStage::DistanceFields:
+      return "distance fields";
+    case PreprocessStage::FieldChecks:
+      return "connectivity and move bounds";
   }
   return "?";
 }
@@ -187,7 +196,7 @@ GeodesicOracle::GeodesicOracle(const mesh::Environment& env, std::vector<Point> 
   stats_.fields_seconds = seconds_since(t0);
   run_stage(progress_, PreprocessStage::FieldChecks, [&] {
     check_connected();
-    build_move_bounds();
+    build_cell_bounds();
   });
 }
 
@@ -199,12 +208,11 @@ void GeodesicOracle::check_connected() const {
   // rounding at huge coordinates can break that (a fuzzed map offset by 3e8 gave a finite
   // 0-i and 0-j but no path i-j, and a plan that misses a city). O(n^2), below the fields' n (v + n).
   for (int i = 1; i < n_; ++i)
-    for (int j = i + 1; j < n_; ++j)
-      if (!std::isfinite(city_distance(i, j)))
-        throw InputError(
-            fmt::format("no path found from city {} at ({}, {}) to city {} at ({}, {}): the map is numerically "
-                        "degenerate (coordinates too large for its detail?)",
-                        i, cities_[i].x, cities_[i].y, j, cities_[j].x, cities_[j].y));
+    if (const int j = first_unreached_[i]; j >= 0)
+      throw InputError(
+          fmt::format("no path found from city {} at ({}, {}) to city {} at ({}, {}): the map is numerically "
+                      "degenerate (coordinates too large for its detail?)",
+                      i, cities_[i].x, cities_[i].y, j, cities_[j].x, cities_[j].y));
 }
 
 GeodesicOracle::~GeodesicOracle() = default;
@@ -325,7 +333,7 @@ struct GeodesicOracle::DijkstraScratch {
 void GeodesicOracle::dijkstra(int source, const std::vector<std::pair<int, double>>& source_adj, double* dist, int* pred,
                               DijkstraScratch& scratch, uint16_t* code) const {
   std::fill(dist, dist + N_, kInf);
-  std::fill(pred, pred + N_, -1);
+  if (pred) std::fill(pred, pred + N_, -1);
   if (code) std::fill(code, code + N_, uint16_t{0xFFFF});
   dist[source] = 0.0;
   if (scratch.pos.size() != static_cast<size_t>(N_)) scratch.pos.assign(N_, -1);
@@ -337,7 +345,7 @@ void GeodesicOracle::dijkstra(int source, const std::vector<std::pair<int, doubl
     const double nd = du + len;
     if (nd < dist[w]) {
       dist[w] = nd;
-      pred[w] = u;
+      if (pred) pred[w] = u;
       if (code) code[w] = k < 0 ? PredRow::kSourceCode : adj_in_pos_[k];
       if (relay) scratch.push_or_decrease(w, nd);
     }
@@ -392,13 +400,16 @@ void GeodesicOracle::allocate_fields(FieldLayout layout) {
   const bool compact = layout_ == FieldLayout::Compact;
   if (compact) {
     build_in_lists();
-    vdist_.assign(static_cast<size_t>(n_) * V_, std::numeric_limits<float>::infinity());
-    city_tri_.assign(static_cast<size_t>(n_) * (n_ - 1) / 2, kInf);
-    pcode_.assign(static_cast<size_t>(n_) * N_, 0xFFFF);
+    // Uninitialised: store_compact writes every vertex value, code and pair (c, d > c) of field c.
+    vdist_.resize(static_cast<size_t>(n_) * V_);
+    city_tri_.resize(static_cast<size_t>(n_) * (n_ - 1) / 2);
+    pcode_.resize(static_cast<size_t>(n_) * N_);
   } else {
-    dist_.assign(static_cast<size_t>(n_) * N_, kInf);
-    pred_.assign(static_cast<size_t>(n_) * N_, -1);
+    dist_.resize(static_cast<size_t>(n_) * N_);  // uninitialised: every Dijkstra writes its whole row
+    pred_.resize(static_cast<size_t>(n_) * N_);
   }
+  field_max_.assign(n_, 0.0);
+  first_unreached_.assign(n_, -1);
 }
 
 void GeodesicOracle::build_fields(int threads, FieldLayout layout) {
@@ -407,7 +418,6 @@ void GeodesicOracle::build_fields(int threads, FieldLayout layout) {
   struct Work {
     DijkstraScratch heap;
     std::vector<double> dist;  // Compact: the run's doubles before storing
-    std::vector<int> pred;
     std::vector<uint16_t> code;
   };
   std::vector<Work> work(threads);
@@ -421,13 +431,13 @@ void GeodesicOracle::build_fields(int threads, FieldLayout layout) {
         Work& wk = work[t];
         if (!compact) {
           dijkstra(u, src, &dist_[static_cast<size_t>(c) * N_], &pred_[static_cast<size_t>(c) * N_], wk.heap);
-          return;
+        } else {
+          wk.dist.resize(N_);
+          wk.code.resize(N_);
+          dijkstra(u, src, wk.dist.data(), nullptr, wk.heap, wk.code.data());  // the codes replace pred
+          store_compact(c, wk.dist.data(), wk.code.data());
         }
-        wk.dist.resize(N_);
-        wk.pred.resize(N_);
-        wk.code.resize(N_);
-        dijkstra(u, src, wk.dist.data(), wk.pred.data(), wk.heap, wk.code.data());
-        store_compact(c, wk.dist.data(), wk.code.data());
+        summarise_field(c);
       },
       [&](int done) { tick(done); });
   tick.finish();
@@ -460,12 +470,24 @@ GeodesicOracle::PredRow GeodesicOracle::pred_row(int c) const {
   return r;
 }
 
-void GeodesicOracle::build_move_bounds() {
+// Per field, right after it is stored (on the worker that ran it): the largest finite vertex
+// value as field() returns it (the move bound of move_toward_city), and the first city d > c it
+// does not reach (check_connected: the pairs city_distance reads from field c).
+void GeodesicOracle::summarise_field(int c) {
+  const FieldRow row = field_row(c);
+  double mx = 0.0;
+  for (int w = 0; w < V_; ++w)
+    if (const double f = row[w]; std::isfinite(f)) mx = std::max(mx, f);
+  field_max_[c] = mx;
+  for (int d = c + 1; d < n_; ++d)
+    if (!std::isfinite(row[V_ + d])) {
+      first_unreached_[c] = d;
+      break;
+    }
+}
+
+void GeodesicOracle::build_cell_bounds() {
   const auto& P = env_->partition();
-  field_max_.assign(n_, 0.0);
-  for (int c = 0; c < n_; ++c)
-    for (int w = 0; w < V_; ++w)
-      if (std::isfinite(field(c, w))) field_max_[c] = std::max(field_max_[c], field(c, w));
   cell_reach_diag_.assign(P.cell_count(), kInf);
   for (int k = 0; k < P.cell_count(); ++k) {
     double x0 = kInf, y0 = kInf, x1 = -kInf, y1 = -kInf;

@@ -17,6 +17,7 @@
 #include <mutex>
 #include <optional>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "polymtsp/mesh/environment.hpp"
@@ -105,6 +106,29 @@ double field_bytes(int vertices, int cities);
 /// Cities must lie in W (CityCells of env). O(samples / sources) of the graph build.
 GraphEstimate estimate_graph(const mesh::Environment& env, const std::vector<Point>& cities, int samples = 64);
 
+/// Allocator whose value-less construct() leaves the element uninitialised: resize() of a
+/// field array then costs no serial write pass (each Dijkstra writes its whole row, in parallel).
+template <class T>
+struct UninitAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitAllocator<U>;
+  };
+  UninitAllocator() = default;
+  template <class U>
+  UninitAllocator(const UninitAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+template <class T>
+using FieldArray = std::vector<T, UninitAllocator<T>>;
+
 class GeodesicOracle final : public Oracle {
  public:
   /// Cities must lie in W and be mutually reachable; throws InputError naming the first city that
@@ -189,14 +213,16 @@ class GeodesicOracle final : public Oracle {
   void check_connected() const;  // every city pair has a finite distance (throws InputError)
   void build_fields(int threads, FieldLayout layout);
   void allocate_fields(FieldLayout layout);  // sets layout_ (Compact may fall back to Exact)
-  void build_move_bounds();
   struct DijkstraScratch;
-  // code (optional): also writes each reached node's PredRow code (position of pred in in_from_).
+  // pred, code (optional): also write each reached node's predecessor / PredRow code (position of
+  // pred in in_from_).
   void dijkstra(int source_node, const std::vector<std::pair<int, double>>& source_adj, double* dist, int* pred,
                 DijkstraScratch& scratch, uint16_t* code = nullptr) const;
   void build_in_lists();
   double exact_vertex_field(int c, int w) const;  // the double the Dijkstra computed, in either layout
   void store_compact(int c, const double* dist, const uint16_t* code);
+  void summarise_field(int c);  // field_max_[c] and first_unreached_[c] from the stored field
+  void build_cell_bounds();
   const std::vector<double>& vertex_row(int w) const;  // lazily computed vertex-vertex distances (§4.4)
 
   const mesh::Environment* env_;
@@ -210,11 +236,12 @@ class GeodesicOracle final : public Oracle {
   std::vector<int> adj_to_;
   std::vector<double> adj_len_;
   FieldLayout layout_ = FieldLayout::Exact;
-  std::vector<double> dist_;      // Exact: n x N
-  std::vector<int> pred_;         // Exact: n x N
-  std::vector<float> vdist_;      // Compact: n x V
-  std::vector<double> city_tri_;  // Compact: city pairs i < j, row-major triangle
-  std::vector<uint16_t> pcode_;   // Compact: n x N PredRow codes
+  FieldArray<double> dist_;           // Exact: n x N
+  FieldArray<int> pred_;              // Exact: n x N
+  FieldArray<float> vdist_;           // Compact: n x V
+  FieldArray<double> city_tri_;       // Compact: city pairs i < j, row-major triangle
+  FieldArray<uint16_t> pcode_;        // Compact: n x N PredRow codes
+  std::vector<int> first_unreached_;  // per field c: the smallest city d > c it does not reach, or -1
   std::vector<int> in_start_;     // Compact: CSR of every node's reflex in-neighbours (ascending)
   std::vector<int> in_from_;
   std::vector<uint16_t> adj_in_pos_;  // Compact: per edge, its position in its target's in-list
