@@ -50,7 +50,7 @@ add_test(NAME cli_distances COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_distanc
 # --progress reports both preprocessing stages to the end before the epochs.
 add_test(NAME cli_solve_progress COMMAND $<TARGET_FILE:polymtsp> solve ${PROJECT_SOURCE_DIR}/data/warehouse.txt --robots 2 --progress --quiet)
 set_tests_properties(cli_solve_progress PROPERTIES
-  PASS_REGULAR_EXPRESSION "preprocessing: visibility graph 100 %[^\n]*\npreprocessing: distance fields +[0-9]+ %.*preprocessing: distance fields 100 %[^\n]*\nepoch   1")
+  PASS_REGULAR_EXPRESSION "preprocessing: reading the map 100 %[^\n]*\npreprocessing: free space and convex cells 100 %[^\n]*\npreprocessing: depot 100 %[^\n]*\npreprocessing: memory estimate 100 %[^\n]*\npreprocessing: visibility graph +0 %.*preprocessing: visibility graph 100 %[^\n]*\npreprocessing: graph index 100 %[^\n]*\npreprocessing: field memory 100 %[^\n]*\npreprocessing: distance fields +[0-9]+ %.*preprocessing: distance fields 100 %[^\n]*\npreprocessing: connectivity and move bounds 100 % [(]1/1, [0-9.]+ s, [0-9.]+ s CPU, peak RSS [0-9]+ MB[)]\nepoch   1")
 # --depot center on a Euclidean instance (issue 11 item 7, was a SIGSEGV): the cities' centroid
 # becomes an extra depot, so all 4 cities are visited (n=4); from the command line and a suite.
 add_test(NAME cli_solve_euclidean_center_depot COMMAND $<TARGET_FILE:polymtsp> solve
