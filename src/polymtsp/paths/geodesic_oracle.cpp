@@ -102,6 +102,30 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
+const char* stage_name(PreprocessStage stage) {
+  switch (stage) {
+    case PreprocessStage::ReadMap:
+      return "reading the map";
+    case PreprocessStage::FreeSpace:
+      return "free space and convex cells";
+    case PreprocessStage::Depot:
+      return "depot";
+    case PreprocessStage::GraphEstimate:
+      return "memory estimate";
+    case PreprocessStage::VisibilityGraph:
+      return "visibility graph";
+    case PreprocessStage::GraphIndex:
+      return "graph index";
+    case PreprocessStage::FieldSetup:
+      return "field memory";
+    case PreprocessStage::DistanceFields:
+      return "distance fields";
+    case PreprocessStage::FieldChecks:
+      return "connectivity and move bounds";
+  }
+  return "?";
+}
+
 namespace {
 double exact_field_bytes(int vertices, int cities) {
   return static_cast<double>(cities) * (static_cast<double>(vertices) + cities) * (sizeof(double) + sizeof(int));
@@ -163,10 +187,6 @@ GeodesicOracle::GeodesicOracle(const mesh::Environment& env, std::vector<Point> 
   V_ = env.partition().vertex_count();
   n_ = static_cast<int>(cities_.size());
   N_ = V_ + n_;
-  city_cells_ = std::make_unique<CityCells>(env, cities_);
-  for (int i = 0; i < n_; ++i)
-    if (city_cells_->cell_of(i) < 0)
-      throw InputError(fmt::format("city {} at ({}, {}) is outside the free space", i, cities_[i].x, cities_[i].y));
   stats_.threads = resolve_threads(threads);
   auto t0 = std::chrono::steady_clock::now();
   build_graph(stats_.threads);
@@ -174,6 +194,13 @@ GeodesicOracle::GeodesicOracle(const mesh::Environment& env, std::vector<Point> 
   t0 = std::chrono::steady_clock::now();
   build_fields(stats_.threads, layout ? *layout : field_layout(V_, n_));
   stats_.fields_seconds = seconds_since(t0);
+  run_stage(progress_, PreprocessStage::FieldChecks, [&] {
+    check_connected();
+    build_cell_bounds();
+  });
+}
+
+void GeodesicOracle::check_connected() const {
   for (int i = 1; i < n_; ++i)
     if (!std::isfinite(field(0, V_ + i)))
       throw InputError(fmt::format("city {} at ({}, {}) is not reachable from city 0", i, cities_[i].x, cities_[i].y));
@@ -181,19 +208,21 @@ GeodesicOracle::GeodesicOracle(const mesh::Environment& env, std::vector<Point> 
   // rounding at huge coordinates can break that (a fuzzed map offset by 3e8 gave a finite
   // 0-i and 0-j but no path i-j, and a plan that misses a city). O(n^2), below the fields' n (v + n).
   for (int i = 1; i < n_; ++i)
-    for (int j = i + 1; j < n_; ++j)
-      if (!std::isfinite(city_distance(i, j)))
-        throw InputError(
-            fmt::format("no path found from city {} at ({}, {}) to city {} at ({}, {}): the map is numerically "
-                        "degenerate (coordinates too large for its detail?)",
-                        i, cities_[i].x, cities_[i].y, j, cities_[j].x, cities_[j].y));
-  build_move_bounds();
+    if (const int j = first_unreached_[i]; j >= 0)
+      throw InputError(
+          fmt::format("no path found from city {} at ({}, {}) to city {} at ({}, {}): the map is numerically "
+                      "degenerate (coordinates too large for its detail?)",
+                      i, cities_[i].x, cities_[i].y, j, cities_[j].x, cities_[j].y));
 }
 
 GeodesicOracle::~GeodesicOracle() = default;
 
 void GeodesicOracle::build_graph(int threads) {
   const auto& P = env_->partition();
+  city_cells_ = std::make_unique<CityCells>(*env_, cities_);
+  for (int i = 0; i < n_; ++i)
+    if (city_cells_->cell_of(i) < 0)
+      throw InputError(fmt::format("city {} at ({}, {}) is outside the free space", i, cities_[i].x, cities_[i].y));
   std::vector<std::vector<std::pair<int, double>>> adj(N_);
   std::vector<std::unique_ptr<VisibilityExpander>> ex;
   for (int t = 0; t < threads; ++t) ex.push_back(std::make_unique<VisibilityExpander>(*env_, cities_, *city_cells_));
@@ -216,7 +245,14 @@ void GeodesicOracle::build_graph(int threads) {
       },
       [&](int done) { tick(done); });
   tick.finish();
+  run_stage(progress_, PreprocessStage::GraphIndex, [&] { index_graph(std::move(adj), std::move(cones)); });
+}
+
+void GeodesicOracle::index_graph(std::vector<std::vector<std::pair<int, double>>> adj,
+                                 std::vector<std::vector<ConeRecord>> cones) {
+  const auto& P = env_->partition();
   vis_index_ = std::make_unique<VisibilityIndex>(P.cell_count(), node_points_, cones);
+  cones = {};  // the records are in the index now
   stats_.cone_entries = static_cast<long long>(vis_index_->entries());
   adj_start_.assign(N_ + 1, 0);
   adj_relay_end_.assign(N_, 0);
@@ -297,7 +333,7 @@ struct GeodesicOracle::DijkstraScratch {
 void GeodesicOracle::dijkstra(int source, const std::vector<std::pair<int, double>>& source_adj, double* dist, int* pred,
                               DijkstraScratch& scratch, uint16_t* code) const {
   std::fill(dist, dist + N_, kInf);
-  std::fill(pred, pred + N_, -1);
+  if (pred) std::fill(pred, pred + N_, -1);
   if (code) std::fill(code, code + N_, uint16_t{0xFFFF});
   dist[source] = 0.0;
   if (scratch.pos.size() != static_cast<size_t>(N_)) scratch.pos.assign(N_, -1);
@@ -309,7 +345,7 @@ void GeodesicOracle::dijkstra(int source, const std::vector<std::pair<int, doubl
     const double nd = du + len;
     if (nd < dist[w]) {
       dist[w] = nd;
-      pred[w] = u;
+      if (pred) pred[w] = u;
       if (code) code[w] = k < 0 ? PredRow::kSourceCode : adj_in_pos_[k];
       if (relay) scratch.push_or_decrease(w, nd);
     }
@@ -352,7 +388,7 @@ void GeodesicOracle::store_compact(int c, const double* dist, const uint16_t* co
   std::copy(code, code + N_, &pcode_[static_cast<size_t>(c) * N_]);
 }
 
-void GeodesicOracle::build_fields(int threads, FieldLayout layout) {
+void GeodesicOracle::allocate_fields(FieldLayout layout) {
   layout_ = layout;
   if (layout_ == FieldLayout::Compact) {
     int max_in = 0;
@@ -364,17 +400,24 @@ void GeodesicOracle::build_fields(int threads, FieldLayout layout) {
   const bool compact = layout_ == FieldLayout::Compact;
   if (compact) {
     build_in_lists();
-    vdist_.assign(static_cast<size_t>(n_) * V_, std::numeric_limits<float>::infinity());
-    city_tri_.assign(static_cast<size_t>(n_) * (n_ - 1) / 2, kInf);
-    pcode_.assign(static_cast<size_t>(n_) * N_, 0xFFFF);
+    // Uninitialised: store_compact writes every vertex value, code and pair (c, d > c) of field c.
+    vdist_.resize(static_cast<size_t>(n_) * V_);
+    city_tri_.resize(static_cast<size_t>(n_) * (n_ - 1) / 2);
+    pcode_.resize(static_cast<size_t>(n_) * N_);
   } else {
-    dist_.assign(static_cast<size_t>(n_) * N_, kInf);
-    pred_.assign(static_cast<size_t>(n_) * N_, -1);
+    dist_.resize(static_cast<size_t>(n_) * N_);  // uninitialised: every Dijkstra writes its whole row
+    pred_.resize(static_cast<size_t>(n_) * N_);
   }
+  field_max_.assign(n_, 0.0);
+  first_unreached_.assign(n_, -1);
+}
+
+void GeodesicOracle::build_fields(int threads, FieldLayout layout) {
+  run_stage(progress_, PreprocessStage::FieldSetup, [&] { allocate_fields(layout); });
+  const bool compact = layout_ == FieldLayout::Compact;
   struct Work {
     DijkstraScratch heap;
     std::vector<double> dist;  // Compact: the run's doubles before storing
-    std::vector<int> pred;
     std::vector<uint16_t> code;
   };
   std::vector<Work> work(threads);
@@ -388,13 +431,13 @@ void GeodesicOracle::build_fields(int threads, FieldLayout layout) {
         Work& wk = work[t];
         if (!compact) {
           dijkstra(u, src, &dist_[static_cast<size_t>(c) * N_], &pred_[static_cast<size_t>(c) * N_], wk.heap);
-          return;
+        } else {
+          wk.dist.resize(N_);
+          wk.code.resize(N_);
+          dijkstra(u, src, wk.dist.data(), nullptr, wk.heap, wk.code.data());  // the codes replace pred
+          store_compact(c, wk.dist.data(), wk.code.data());
         }
-        wk.dist.resize(N_);
-        wk.pred.resize(N_);
-        wk.code.resize(N_);
-        dijkstra(u, src, wk.dist.data(), wk.pred.data(), wk.heap, wk.code.data());
-        store_compact(c, wk.dist.data(), wk.code.data());
+        summarise_field(c);
       },
       [&](int done) { tick(done); });
   tick.finish();
@@ -427,12 +470,24 @@ GeodesicOracle::PredRow GeodesicOracle::pred_row(int c) const {
   return r;
 }
 
-void GeodesicOracle::build_move_bounds() {
+// Per field, right after it is stored (on the worker that ran it): the largest finite vertex
+// value as field() returns it (the move bound of move_toward_city), and the first city d > c it
+// does not reach (check_connected: the pairs city_distance reads from field c).
+void GeodesicOracle::summarise_field(int c) {
+  const FieldRow row = field_row(c);
+  double mx = 0.0;
+  for (int w = 0; w < V_; ++w)
+    if (const double f = row[w]; std::isfinite(f)) mx = std::max(mx, f);
+  field_max_[c] = mx;
+  for (int d = c + 1; d < n_; ++d)
+    if (!std::isfinite(row[V_ + d])) {
+      first_unreached_[c] = d;
+      break;
+    }
+}
+
+void GeodesicOracle::build_cell_bounds() {
   const auto& P = env_->partition();
-  field_max_.assign(n_, 0.0);
-  for (int c = 0; c < n_; ++c)
-    for (int w = 0; w < V_; ++w)
-      if (std::isfinite(field(c, w))) field_max_[c] = std::max(field_max_[c], field(c, w));
   cell_reach_diag_.assign(P.cell_count(), kInf);
   for (int k = 0; k < P.cell_count(); ++k) {
     double x0 = kInf, y0 = kInf, x1 = -kInf, y1 = -kInf;

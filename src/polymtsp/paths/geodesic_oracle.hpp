@@ -17,6 +17,7 @@
 #include <mutex>
 #include <optional>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "polymtsp/mesh/environment.hpp"
@@ -33,12 +34,37 @@ struct GeodesicStats {
   int threads = 1;
 };
 
-/// Preprocessing stages reported to a ProgressFn.
-enum class PreprocessStage { VisibilityGraph, DistanceFields };
+/// Preprocessing stages reported to a ProgressFn, in the order they run. Together they cover the
+/// preprocessing of a map problem (problem::Problem::from_input and the GeodesicOracle); only
+/// ReadMap is reported by the caller that reads the file (the CLI), before the others.
+enum class PreprocessStage {
+  ReadMap,          ///< reading and parsing the map file (reported by the caller)
+  FreeSpace,        ///< validation, inflation by the robot radius, components, convex partition, locator
+  Depot,            ///< the center depot (paper §6)
+  GraphEstimate,    ///< the memory check: field bytes and the sampled visibility-graph estimate
+  VisibilityGraph,  ///< cities' cells and the tangent visibility edges of every source
+  GraphIndex,       ///< the cone index and the graph's edge arrays
+  FieldSetup,       ///< allocating the distance fields (and the compact layout's in-lists)
+  DistanceFields,   ///< one Dijkstra per city
+  FieldChecks,      ///< every city pair connected, and the move bounds of the SOM
+};
+
+/// Name of a stage as the CLI prints it ("visibility graph").
+const char* stage_name(PreprocessStage stage);
 
 /// Progress of a preprocessing stage: `done` of `total` items (sources of the visibility graph,
-/// cities' distance fields). Called at most once per whole percent, from one thread at a time.
+/// cities' distance fields; 1 for the stages that are one step). Every stage reports 0 done when
+/// it starts and total done once when it ends, at most once per whole percent in between, from
+/// one thread at a time.
 using ProgressFn = std::function<void(PreprocessStage stage, int done, int total)>;
+
+/// Runs body() as one-step stage `stage`: reports (stage, 0, 1) before and (stage, 1, 1) after.
+template <class Body>
+void run_stage(const ProgressFn& progress, PreprocessStage stage, Body&& body) {
+  if (progress) progress(stage, 0, 1);
+  body();
+  if (progress) progress(stage, 1, 1);
+}
 
 /// Size of the visibility graph and its cone index (GeodesicOracle's preprocessing), estimated
 /// before building them: the expansions from a deterministic sample of the sources (reflex
@@ -79,6 +105,29 @@ double field_bytes(int vertices, int cities);
 
 /// Cities must lie in W (CityCells of env). O(samples / sources) of the graph build.
 GraphEstimate estimate_graph(const mesh::Environment& env, const std::vector<Point>& cities, int samples = 64);
+
+/// Allocator whose value-less construct() leaves the element uninitialised: resize() of a
+/// field array then costs no serial write pass (each Dijkstra writes its whole row, in parallel).
+template <class T>
+struct UninitAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitAllocator<U>;
+  };
+  UninitAllocator() = default;
+  template <class U>
+  UninitAllocator(const UninitAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+template <class T>
+using FieldArray = std::vector<T, UninitAllocator<T>>;
 
 class GeodesicOracle final : public Oracle {
  public:
@@ -159,15 +208,21 @@ class GeodesicOracle final : public Oracle {
 
  private:
   void build_graph(int threads);
+  // The cone index and the CSR edge arrays from the per-source lists (consumed).
+  void index_graph(std::vector<std::vector<std::pair<int, double>>> adj, std::vector<std::vector<ConeRecord>> cones);
+  void check_connected() const;  // every city pair has a finite distance (throws InputError)
   void build_fields(int threads, FieldLayout layout);
-  void build_move_bounds();
+  void allocate_fields(FieldLayout layout);  // sets layout_ (Compact may fall back to Exact)
   struct DijkstraScratch;
-  // code (optional): also writes each reached node's PredRow code (position of pred in in_from_).
+  // pred, code (optional): also write each reached node's predecessor / PredRow code (position of
+  // pred in in_from_).
   void dijkstra(int source_node, const std::vector<std::pair<int, double>>& source_adj, double* dist, int* pred,
                 DijkstraScratch& scratch, uint16_t* code = nullptr) const;
   void build_in_lists();
   double exact_vertex_field(int c, int w) const;  // the double the Dijkstra computed, in either layout
   void store_compact(int c, const double* dist, const uint16_t* code);
+  void summarise_field(int c);  // field_max_[c] and first_unreached_[c] from the stored field
+  void build_cell_bounds();
   const std::vector<double>& vertex_row(int w) const;  // lazily computed vertex-vertex distances (§4.4)
 
   const mesh::Environment* env_;
@@ -181,11 +236,12 @@ class GeodesicOracle final : public Oracle {
   std::vector<int> adj_to_;
   std::vector<double> adj_len_;
   FieldLayout layout_ = FieldLayout::Exact;
-  std::vector<double> dist_;      // Exact: n x N
-  std::vector<int> pred_;         // Exact: n x N
-  std::vector<float> vdist_;      // Compact: n x V
-  std::vector<double> city_tri_;  // Compact: city pairs i < j, row-major triangle
-  std::vector<uint16_t> pcode_;   // Compact: n x N PredRow codes
+  FieldArray<double> dist_;           // Exact: n x N
+  FieldArray<int> pred_;              // Exact: n x N
+  FieldArray<float> vdist_;           // Compact: n x V
+  FieldArray<double> city_tri_;       // Compact: city pairs i < j, row-major triangle
+  FieldArray<uint16_t> pcode_;        // Compact: n x N PredRow codes
+  std::vector<int> first_unreached_;  // per field c: the smallest city d > c it does not reach, or -1
   std::vector<int> in_start_;     // Compact: CSR of every node's reflex in-neighbours (ascending)
   std::vector<int> in_from_;
   std::vector<uint16_t> adj_in_pos_;  // Compact: per edge, its position in its target's in-list
