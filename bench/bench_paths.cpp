@@ -25,6 +25,32 @@ BENCHMARK_CAPTURE(BM_Preprocess, cha02_2108v, "maps/iron-harvest/cha02.txt")->Ar
 BENCHMARK_CAPTURE(BM_Preprocess, rus01_2331v, "maps/iron-harvest/rus01.txt")->Arg(570)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Preprocess, potholes, "maps/potholes.txt")->Arg(282)->Unit(benchmark::kMillisecond);
 
+// Preprocessing at scale (issue 16 item 3: <= 60 s on 2 threads, <= 2 GB): the stress map of
+// scripts/make_large_map.py, args {g, cities, threads}: g x g star holes of 5 vertices. The
+// full-size row (g = 100: 50 004 vertices, 5 000 cities) takes over a minute and ~1.9 GB: pick
+// rows with --benchmark_filter (e.g. PreprocessStarGrid/40 for the mid-size one).
+static void BM_PreprocessStarGrid(benchmark::State& state) {
+  const int g = static_cast<int>(state.range(0)), n = static_cast<int>(state.range(1));
+  const int threads = static_cast<int>(state.range(2));
+  const geometry::Domain d = bench::star_grid_domain(g, 5, 7);
+  const auto cities = bench::grid_corner_cities(g, n, 7);
+  for (auto _ : state) {
+    mesh::Environment env{geometry::Domain(d)};
+    paths::GeodesicOracle o(env, cities, threads);
+    benchmark::DoNotOptimize(o.city_distance(0, n - 1));
+    state.counters["vertices"] = static_cast<double>(g) * g * 5 + 4;
+    state.counters["edges"] = static_cast<double>(o.stats().edges);
+    state.counters["vis_s"] = o.stats().visibility_seconds;
+    state.counters["fields_s"] = o.stats().fields_seconds;
+  }
+}
+BENCHMARK(BM_PreprocessStarGrid)
+    ->Args({40, 2000, 2})
+    ->Args({100, 5000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
+
 struct QueryFixture {
   geometry::Domain d;
   mesh::Environment env;

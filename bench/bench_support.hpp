@@ -1,5 +1,7 @@
 #pragma once
 // Shared set-up for the micro benchmarks: shared-data maps and seeded random cities in W.
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <random>
 #include <string>
@@ -29,6 +31,39 @@ inline std::vector<geometry::Point> random_cities(const geometry::Domain& d, int
     if (d.locate(p) == geometry::PointLocation::Inside) out.push_back(p);
   }
   return out;
+}
+
+/// The stress-map family of scripts/make_large_map.py (issue 16 item 3), built in memory: a
+/// square border around a g x g grid of star-shaped holes with v vertices each (radius 0.2-0.4
+/// around each cell centre, so every grid corner is free), g * g * v + 4 vertices in all.
+/// Same shape as the script's maps, not the same random numbers.
+inline geometry::Domain star_grid_domain(int g, int v, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double two_pi = 6.283185307179586;
+  geometry::Ring border = {{-1.0, -1.0}, {g + 1.0, -1.0}, {g + 1.0, g + 1.0}, {-1.0, g + 1.0}};
+  std::vector<geometry::Ring> holes;
+  for (int i = 0; i < g; ++i)
+    for (int j = 0; j < g; ++j) {
+      const double base = u(rng) * two_pi;
+      geometry::Ring h;
+      for (int q = 0; q < v; ++q) {
+        const double a = base + two_pi * q / v, r = 0.2 + 0.2 * u(rng);
+        h.push_back({i + 0.5 + r * std::cos(a), j + 0.5 + r * std::sin(a)});
+      }
+      holes.push_back(std::move(h));
+    }
+  return geometry::Domain(std::move(border), std::move(holes));
+}
+
+/// n distinct grid corners of star_grid_domain(g, ...) (all free), in seeded random order.
+inline std::vector<geometry::Point> grid_corner_cities(int g, int n, uint64_t seed) {
+  std::vector<geometry::Point> corners;
+  for (int i = 0; i <= g; ++i)
+    for (int j = 0; j <= g; ++j) corners.push_back({static_cast<double>(i), static_cast<double>(j)});
+  std::shuffle(corners.begin(), corners.end(), std::mt19937_64(seed));
+  corners.resize(std::min(corners.size(), static_cast<size_t>(n)));
+  return corners;
 }
 
 }  // namespace polymtsp::bench
