@@ -25,9 +25,16 @@ static double cpu_seconds() {
 
 // Peak resident set of this process in MB since the last reset_peak_rss() (Linux VmHWM). The
 // benchmarks share one process, so each resets the peak first (clear_refs 5, Linux >= 4.0);
-// returns -1 where /proc does not offer it.
-static void reset_peak_rss() { std::ofstream("/proc/self/clear_refs") << "5"; }
+// returns -1 where /proc does not offer it or the reset failed (the peak would be the process's).
+static bool peak_reset_ok = false;
+static void reset_peak_rss() {
+  std::ofstream out("/proc/self/clear_refs");
+  out << "5";
+  out.flush();
+  peak_reset_ok = static_cast<bool>(out);
+}
 static double peak_rss_mb() {
+  if (!peak_reset_ok) return -1;
   std::ifstream in("/proc/self/status");
   for (std::string line; std::getline(in, line);)
     if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;  // kB

@@ -5,7 +5,15 @@
 # records the commit its binary was built from. Without git (a source tarball): "+unknown".
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY "${SRC}"
                 OUTPUT_VARIABLE commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0 OR commit STREQUAL "")
+# Only polymtsp's own checkout counts: vendored inside another repository, git would name the
+# parent's commit.
+execute_process(COMMAND git rev-parse --show-toplevel WORKING_DIRECTORY "${SRC}"
+                OUTPUT_VARIABLE top OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+file(REAL_PATH "${SRC}" src_real)
+if(top)
+  file(REAL_PATH "${top}" top)
+endif()
+if(NOT rc EQUAL 0 OR commit STREQUAL "" OR NOT top STREQUAL src_real)
   set(commit "unknown")
 else()
   # Uncommitted changes to tracked files: the binary is not exactly that commit.

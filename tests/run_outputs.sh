@@ -110,7 +110,7 @@ rm -f ./*.json ./*.txt ./*.svg ./*.png
 solve --solver hgs --iterations 50 --progress --out p.json 2> err.txt || bad "$CASE: hgs exit $?"
 grep -q '^iteration  *[0-9]*  best = ' err.txt || bad "$CASE: no hgs best line: $(head -c 300 err.txt)"
 grep -q 'G = ' err.txt && bad "$CASE: hgs printed a SOM line: $(grep -m1 'G = ' err.txt)"
-awk '/^iteration/ { b = $4 + 0; if (seen && b > last) exit 1; last = b; seen = 1 }' err.txt ||
+awk '/^iteration/ { b = $5 + 0; if (seen && b > last) exit 1; last = b; seen = 1 }' err.txt ||
   bad "$CASE: hgs best went up: $(grep '^iteration' err.txt | tr '\n' '|')"
 solve --solver som-cc --progress --out p.json 2> err.txt || bad "$CASE: som-cc exit $?"
 grep -q '^epoch  *1  G = ' err.txt || bad "$CASE: no SOM epoch line: $(head -c 300 err.txt)"

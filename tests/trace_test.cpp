@@ -133,7 +133,8 @@ TEST(RunRecord, MalformedTracesAreRefusedNamingFileLineAndField) {
   EXPECT_EQ(error_of("[[0, 5], [1]]"), "runs.jsonl:4: trace: point 2 must be [t, L] with two numbers");
   EXPECT_EQ(error_of(R"([[0, "5"]])"), "runs.jsonl:4: trace: point 1 must be [t, L] with two numbers");
   EXPECT_EQ(error_of("[[-1, 5]]"), "runs.jsonl:4: trace: point 1: time must be a finite number >= 0");
-  EXPECT_EQ(error_of("[[0, 0]]"), "runs.jsonl:4: trace: point 1: objective must be a finite number > 0");
+  EXPECT_EQ(error_of("[[0, -1]]"), "runs.jsonl:4: trace: point 1: objective must be a finite number >= 0");
+  EXPECT_EQ(error_of("[[0, 0]]"), "");  // all goals at the start: what the bench writes, it reads
   EXPECT_EQ(error_of("[[2, 5], [1, 4]]"), "runs.jsonl:4: trace: point 2: time goes back");
   EXPECT_EQ(error_of("[[1, 5], [2, 5]]"), "runs.jsonl:4: trace: point 2: objective does not decrease");
   EXPECT_EQ(error_of("[[1, 5], [2, 4]]"), "");

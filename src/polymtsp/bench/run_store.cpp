@@ -171,8 +171,9 @@ std::vector<solvers::TracePoint> trace_from_json(const nlohmann::json& line, con
       refuse(fmt::format("point {} must be [t, L] with two numbers", i + 1));
     const solvers::TracePoint tp{p[0].get<double>(), p[1].get<double>()};
     if (!(std::isfinite(tp.t) && tp.t >= 0)) refuse(fmt::format("point {}: time must be a finite number >= 0", i + 1));
-    if (!(std::isfinite(tp.objective) && tp.objective > 0))
-      refuse(fmt::format("point {}: objective must be a finite number > 0", i + 1));
+    // 0 is a real objective: every goal at a robot's start (coinciding cities).
+    if (!(std::isfinite(tp.objective) && tp.objective >= 0))
+      refuse(fmt::format("point {}: objective must be a finite number >= 0", i + 1));
     if (!out.empty() && tp.t < out.back().t) refuse(fmt::format("point {}: time goes back", i + 1));
     if (!out.empty() && !(tp.objective < out.back().objective))
       refuse(fmt::format("point {}: objective does not decrease", i + 1));

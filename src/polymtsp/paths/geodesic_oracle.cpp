@@ -41,15 +41,17 @@ class ProgressTicker {
       last_ = 0;
     }
   }
+  // `done` counts items started (parallel_for's tick), so "total" is left to finish(), which runs
+  // after the workers joined: the stage's last line then includes all of its work.
   void operator()(int done) {
-    if (!fn_) return;
+    if (!fn_ || done >= total_) return;
     const long long pct = total_ > 0 ? 100LL * done / total_ : 100;
     if (pct == last_) return;
     last_ = pct;
     fn_(stage_, done, total_);
   }
   void finish() {
-    if (fn_ && last_ != 100) fn_(stage_, total_, total_);
+    if (fn_) fn_(stage_, total_, total_);
   }
 
  private:

@@ -46,7 +46,7 @@ enum class PreprocessStage {
   GraphIndex,       ///< the cone index and the graph's edge arrays
   FieldSetup,       ///< allocating the distance fields (and the compact layout's in-lists)
   DistanceFields,   ///< one Dijkstra per city
-  FieldChecks,      ///< every city pair connected, and the move bounds of the SOM
+  FieldChecks,      ///< every city pair connected (from the per-field summaries), the cell diagonals of the move bounds
 };
 
 /// Name of a stage as the CLI prints it ("visibility graph").
@@ -242,7 +242,7 @@ class GeodesicOracle final : public Oracle {
   FieldArray<double> city_tri_;       // Compact: city pairs i < j, row-major triangle
   FieldArray<uint16_t> pcode_;        // Compact: n x N PredRow codes
   std::vector<int> first_unreached_;  // per field c: the smallest city d > c it does not reach, or -1
-  std::vector<int> in_start_;     // Compact: CSR of every node's reflex in-neighbours (ascending)
+  std::vector<int> in_start_;         // Compact: CSR of every node's reflex in-neighbours (ascending)
   std::vector<int> in_from_;
   std::vector<uint16_t> adj_in_pos_;  // Compact: per edge, its position in its target's in-list
   // Bounds for skipping moves that round to nothing (move_toward_city): the largest finite

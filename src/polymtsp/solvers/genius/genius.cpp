@@ -309,7 +309,7 @@ class TabuSearch {
   /// Iterates until t_max iterations in a row find no better largest route cost, max_iterations
   /// are done, every move is tabu, or `stop` expires (polled per iteration and per candidate city
   /// of an iteration: one iteration of genius-quality costs ~0.1 s at t = 2000). Returns
-  /// TimeLimit, IterationLimit or else Converged. Each better best goes into `trace` (scale:
+  /// TimeLimit, IterationLimit or else Converged. Each better feasible solution goes into `trace` (scale:
   /// world units per map unit, so that its points are seconds).
   SolveStatus run(const StopCondition& stop, std::mt19937_64& rng, Trace& trace, double scale) {
     int no_improve = 0;
@@ -319,11 +319,13 @@ class TabuSearch {
       if (stop.expired()) return SolveStatus::TimeLimit;  // the scan may be partial: no move
       if (mv.v < 0) break;                                // every move tabu
       apply(mv, rng);
+      // Every feasible tabu solution, not only a new penalised best: the trace follows the best
+      // plan within the battery limits (record() keeps improvements only; O(k) per iteration).
+      s_.record(trace, stop, scale);
       const double L = s_.max_cost();
       if (L < best_L_ * (1 - 1e-12)) {
         best_L_ = L;
         best_ = s_;
-        best_.record(trace, stop, scale);
         no_improve = 0;
       } else {
         ++no_improve;

@@ -68,10 +68,12 @@ Individual Genetic::educate_routes(std::vector<std::vector<int>> routes) {
 }
 
 void Genetic::consider(const Individual& ind) {
+  // The trace follows the best plan within every battery limit, which need not be the penalised
+  // best (an over-limit best can rank above a feasible individual): record() keeps improvements.
+  if (ind.feasible) trace_.record(stop_.elapsed(), ind.max_cost);
   if (!best_ || better(ind, *best_, ins_.eps())) {
     best_ = ind;
     since_best_ = 0;
-    if (ind.feasible) trace_.record(stop_.elapsed(), ind.max_cost);
   } else {
     ++since_best_;
   }
@@ -114,7 +116,7 @@ Individual Genetic::run(SolveStatus& status, int& iterations, const std::vector<
         Snapshot snap;
         snap.iteration = iterations + 1;
         snap.elapsed_s = stop_.elapsed();
-        if (best_ && best_->feasible) snap.best = best_->max_cost;  // the trace's objective
+        if (!trace_.empty()) snap.best = trace_.points().back().objective;  // best feasible so far
         observer_(snap);
       }
       if (since_best_ >= params_.restart_after) {
