@@ -27,9 +27,6 @@ uint64_t hilbert_index(uint32_t x, uint32_t y) {
   return d;
 }
 
-namespace {
-
-// Goals sorted by the Hilbert index of their position in the goals' bounding square.
 std::vector<int> hilbert_order(const paths::Oracle& oracle, int goals) {
   double x0 = INFINITY, y0 = INFINITY, side = 0;
   for (int g = 1; g <= goals; ++g) x0 = std::min(x0, oracle.city(g).x), y0 = std::min(y0, oracle.city(g).y);
@@ -48,8 +45,6 @@ std::vector<int> hilbert_order(const paths::Oracle& oracle, int goals) {
   for (const auto& [k, g] : key) order.push_back(g);
   return order;
 }
-
-}  // namespace
 
 std::vector<std::vector<int>> space_filling_runs(const paths::Oracle& oracle, int goals, int robots) {
   const std::vector<int> order = hilbert_order(oracle, goals);

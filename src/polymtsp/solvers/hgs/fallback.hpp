@@ -14,6 +14,10 @@ namespace polymtsp::solvers::hgs {
 /// Position of (x, y) in [0, 2^16)^2 along the Hilbert curve of order 16.
 uint64_t hilbert_index(uint32_t x, uint32_t y);
 
+/// Goals 1..goals (oracle ids) sorted by the Hilbert index of their oracle positions in the goals'
+/// bounding square (ties by id).
+std::vector<int> hilbert_order(const paths::Oracle& oracle, int goals);
+
 /// Goals 1..goals (oracle ids) in Hilbert-curve order of their oracle positions, cut into
 /// `robots` (>= 1) consecutive runs of about equal straight-line length (the first run also
 /// counts the way from the depot, id 0). Every goal once; runs may be empty when robots > goals.

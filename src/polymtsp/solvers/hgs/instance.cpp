@@ -7,6 +7,7 @@
 
 #include "polymtsp/geometry/error.hpp"
 #include "polymtsp/problem/problem.hpp"
+#include "polymtsp/solvers/hgs/fallback.hpp"
 
 namespace polymtsp::solvers::hgs {
 
@@ -24,6 +25,20 @@ void Instance::check_memory(int ids, std::string_view user) {
         user, need, ids, ids, limit));
 }
 
+namespace {
+
+// slot[id]: the matrix row of each of the `ids` ids. The depot first, the goals in Hilbert order
+// (nearby goals in nearby rows), then the robot terminals and the open end in id order.
+std::vector<int> matrix_layout(const paths::Oracle& oracle, int goals, int ids) {
+  std::vector<int> slot(static_cast<size_t>(ids));
+  std::iota(slot.begin(), slot.end(), 0);
+  const std::vector<int> order = hilbert_order(oracle, goals);
+  for (size_t i = 0; i < order.size(); ++i) slot[static_cast<size_t>(order[i])] = static_cast<int>(i) + 1;
+  return slot;
+}
+
+}  // namespace
+
 std::optional<Instance> Instance::build(const paths::Oracle& oracle, double scale, int goals, std::vector<RobotSpec> fleet,
                                         int granularity, double penalty, const StopCondition& stop) {
   Instance ins;
@@ -39,14 +54,17 @@ std::optional<Instance> Instance::build(const paths::Oracle& oracle, double scal
   ins.ids_ = m + 1;
   check_memory(ins.ids_, "HGS");
   const size_t w = static_cast<size_t>(ins.ids_);
+  ins.slot_ = matrix_layout(oracle, goals, ins.ids_);
   ins.dist_.assign(w * w, 0.0f);
   double longest = 0;
   for (int a = 0; a < m; ++a) {
     if (stop.expired()) return std::nullopt;
+    const size_t sa = static_cast<size_t>(ins.slot_[static_cast<size_t>(a)]);
     for (int b = a + 1; b < m; ++b) {
       const double dab = oracle.city_distance(a, b);
       longest = std::max(longest, dab);
-      ins.dist_[a * w + b] = ins.dist_[b * w + a] = static_cast<float>(dab);
+      const size_t sb = static_cast<size_t>(ins.slot_[static_cast<size_t>(b)]);
+      ins.dist_[sa * w + sb] = ins.dist_[sb * w + sa] = static_cast<float>(dab);
     }
   }
   double fastest = 0;

@@ -18,6 +18,12 @@ namespace polymtsp::solvers::hgs {
 /// so rounding to float can only make the search rank two nearly equal routes wrongly, never
 /// misreport a length. One extra id (open_end()) is at distance 0 from every id: the end of an
 /// open route, so that open and closed routes share one formula.
+///
+/// The matrix rows and columns are laid out in Hilbert-curve order of the goals' positions, not
+/// in id order: a move's distances join goals that are near each other, so with this layout they
+/// share cache lines (at n = 3000 the float matrix is 36 MB, and the local search spent most of
+/// its time waiting for distance loads in id order). Only the layout changes: d(a, b) returns the
+/// same value, so plans are the same.
 class Instance {
  public:
   /// Builds the matrix and the lists; nullopt when `stop` expires first. `granularity` >= 1.
@@ -38,7 +44,10 @@ class Instance {
   int end(int r) const { return fleet_[static_cast<size_t>(r)].open() ? open_end() : fleet_[static_cast<size_t>(r)].end; }
   int open_end() const { return ids_ - 1; }
 
-  double d(int a, int b) const { return dist_[static_cast<size_t>(a) * static_cast<size_t>(ids_) + static_cast<size_t>(b)]; }
+  double d(int a, int b) const {
+    return dist_[static_cast<size_t>(slot_[static_cast<size_t>(a)]) * static_cast<size_t>(ids_) +
+                 static_cast<size_t>(slot_[static_cast<size_t>(b)])];
+  }
 
   /// Cost of robot r driving a route of `length` map units: its time (length x scale / speed, s)
   /// plus penalty x the time of the battery-limit excess. Nondecreasing in length.
@@ -67,6 +76,7 @@ class Instance {
   std::vector<RobotSpec> fleet_;
   std::vector<double> time_per_length_;  ///< scale / speed per robot, s per map unit
   std::vector<double> limit_;            ///< max_length / scale per robot, map units (may be inf)
+  std::vector<int> slot_;                ///< matrix row (and column) of each id
   std::vector<float> dist_;
   std::vector<std::vector<int>> neighbours_;
 };
