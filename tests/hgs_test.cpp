@@ -11,6 +11,7 @@
 #include "polymtsp/paths/oracle.hpp"
 #include "polymtsp/solvers/hgs/fallback.hpp"
 #include "polymtsp/solvers/hgs/hgs_solver.hpp"
+#include "polymtsp/solvers/hgs/local_search.hpp"
 #include "polymtsp/solvers/hgs/moves/moves.hpp"
 #include "polymtsp/solvers/hgs/split.hpp"
 
@@ -139,6 +140,28 @@ struct MoveCheck {
     int goals = 0;
     for (int r = 0; r < after.count(); ++r) goals += after.size(r);
     EXPECT_EQ(goals, 30);
+    check_touched(s, after);
+  }
+
+  // A goal is stamped by a move when its route or its unordered pair of route neighbours changed,
+  // or that of one of the 3 goals after it; every other goal keeps its stamp.
+  static void check_touched(const Routes& before, const Routes& after) {
+    auto changed = [&](int g) {
+      const int r = after.route_of(g), p = after.pos_of(g), q = before.pos_of(g), rb = before.route_of(g);
+      if (r != rb) return true;
+      const int a = after.at(r, p - 1), b = after.at(r, p + 1), c = before.at(rb, q - 1), d = before.at(rb, q + 1);
+      return !((a == c && b == d) || (a == d && b == c));
+    };
+    for (int r = 0; r < after.count(); ++r)
+      for (int p = 0; p < after.size(r); ++p) {
+        bool stamped = false;
+        for (int q = p; q <= std::min(p + 3, after.size(r) - 1); ++q) stamped |= changed(after.at(r, q));
+        const int g = after.at(r, p);
+        if (stamped)
+          EXPECT_GT(after.touched(g), before.clock()) << "goal " << g;
+        else
+          EXPECT_EQ(after.touched(g), before.touched(g)) << "goal " << g;
+      }
   }
 };
 
@@ -174,6 +197,47 @@ TEST(HgsMoves, EvaluationEqualsRecomputedLengths) {
     }
   }
   for (int c : checked) EXPECT_GT(c, 100);
+}
+
+TEST(HgsInstance, DistancesEqualTheOracleInTheHilbertLayout) {
+  const paths::EuclideanOracle o = random_oracle(300, 3, 21);
+  const Instance ins = instance_of(o, 300, mixed_fleet(300, 3));
+  for (int a = 0; a < o.city_count(); ++a) {
+    for (int b = 0; b < o.city_count(); ++b)
+      ASSERT_EQ(ins.d(a, b), a == b ? 0.0 : static_cast<double>(static_cast<float>(o.city_distance(a, b)))) << a << " " << b;
+    EXPECT_EQ(ins.d(a, ins.open_end()), 0.0);
+  }
+}
+
+// Local passes (local_passes = 1) stop early only where nothing changed; the closing full pass
+// must leave a granular local optimum all the same: a second search with full passes only finds
+// nothing to improve. Also never worse than the start.
+TEST(HgsLocalSearch, LocalPassesEndAtAGranularLocalOptimum) {
+  const paths::EuclideanOracle o = random_oracle(400, 5, 31);
+  for (const bool fleet : {false, true}) {
+    const Instance ins = fleet ? instance_of(o, 400, mixed_fleet(400, 4)) : instance_of(o, 400, std::vector<RobotSpec>(4));
+    for (int local = 0; local <= 1; ++local)
+      for (uint64_t seed : {1, 2}) {
+        std::mt19937_64 rng(seed);
+        std::vector<int> g(400);
+        std::iota(g.begin(), g.end(), 1);
+        std::shuffle(g.begin(), g.end(), rng);
+        std::vector<std::vector<int>> r(4);
+        for (size_t i = 0; i < g.size(); ++i) r[i % 4].push_back(g[i]);
+        Routes s(ins, r);
+        const double start = s.max_cost();
+        HgsParams prm;
+        prm.local_passes = local;
+        const StopCondition stop;
+        ASSERT_TRUE(LocalSearch(ins, prm).run(s, rng, stop));
+        EXPECT_LE(s.max_cost(), start);
+        Routes again = s;
+        HgsParams full;
+        full.local_passes = 0;
+        ASSERT_TRUE(LocalSearch(ins, full).run(again, rng, stop));
+        EXPECT_EQ(again.all(), s.all()) << "fleet " << fleet << " local_passes " << local << " seed " << seed;
+      }
+  }
 }
 
 namespace {

@@ -89,6 +89,14 @@ std::vector<ParamSpec> param_specs(const HgsParams& d) {
        "",
        "1: also exchange segments of up to 3 goals between two routes",
        {}},
+      {"local_passes",
+       ParamType::Integer,
+       0,
+       1,
+       d.local_passes,
+       "",
+       "1: after an improving pass rescan only goals whose neighbourhood changed, then confirm with a full pass",
+       {}},
       {"focus", ParamType::Integer, 0, 2, d.focus, "", "1: relocate the longest route's goals to every position", {}},
   };
 }
@@ -109,6 +117,7 @@ HgsParams params_from(const ParamValues& v) {
   p.init_noise = v.real("init_noise");
   p.focus = v.integer("focus");
   p.cross_exchange = v.integer("cross_exchange");
+  p.local_passes = v.integer("local_passes");
   p.seed_max_goals = v.integer("seed_max_goals");
   p.seed_solver = v.choice("seed_solver");
   p.pair_acceptance = v.integer("pair_acceptance");
@@ -133,7 +142,7 @@ SolveResult solve(const SolverContext& ctx, const HgsParams& params) {
   // length-limit repair often makes it the only feasible individual of a limited run.
   if (params.seed_solver != "none" && n <= params.seed_max_goals) {
     const SolverInfo& seeder = find_solver(params.seed_solver);
-    const Observer quiet;  // the seed's epochs are not this run's iterations
+    const Observer quiet;                       // the seed's epochs are not this run's iterations
     const double seed_t0 = ctx.stop.elapsed();  // the seed's clock starts here
     const StopCondition seed_stop = ctx.stop.share_of_rest(params.seed_share);
     const SolverContext sub{ctx.oracle, ctx.scale, ctx.diagonal, ctx.robots, ctx.seed, seed_stop, quiet, ctx.goals, ctx.fleet};

@@ -67,17 +67,29 @@ bool LocalSearch::into_empty_route(Routes& s, int u) {
   return try_move(s, a, e, Relocate{a, s.pos_of(u), 1, e, -1, false});
 }
 
-bool LocalSearch::granular_pass(Routes& s, const StopCondition& stop, bool& stopped) {
+// Whether the moves around (u, v) are tried. A full pass skips a pair only when neither route
+// changed since u's last full scan (Vidal 2022 §3.4); a local pass also when neither u's nor v's
+// neighbourhood changed since u's last scan (Bentley's don't-look bits at goal level), which
+// ignores that a move's acceptance depends on the route costs: the full pass after local passes
+// converge restores the guarantee that no granular move improves the result.
+bool LocalSearch::scan_pair(const Routes& s, int u, int v, bool local, long full_last, long local_last) const {
+  if (local) return local_last < 0 || s.touched(u) > local_last || s.touched(v) > local_last;
+  return full_last < 0 || s.changed(s.route_of(u)) > full_last || s.changed(s.route_of(v)) > full_last;
+}
+
+bool LocalSearch::granular_pass(Routes& s, const StopCondition& stop, bool local, bool& stopped) {
   bool improved = false;
   for (int u : order_) {
     if (stop.expired()) {
       stopped = true;
       return improved;
     }
-    const long last = tested_[static_cast<size_t>(u)];
-    tested_[static_cast<size_t>(u)] = s.clock();
+    const size_t i = static_cast<size_t>(u);
+    const long full_last = tested_[i], local_last = seen_[i];
+    seen_[i] = s.clock();
+    if (!local) tested_[i] = s.clock();
     for (int v : ins_.neighbours(u))
-      if (last < 0 || s.changed(s.route_of(u)) > last || s.changed(s.route_of(v)) > last) improved |= moves_around(s, u, v);
+      if (scan_pair(s, u, v, local, full_last, local_last)) improved |= moves_around(s, u, v);
     improved |= into_empty_route(s, u);
   }
   return improved;
@@ -96,13 +108,36 @@ bool LocalSearch::focus_on_longest(Routes& s, const StopCondition& stop, bool& s
     }
     if (s.longest() != l) return improved;
     bool moved = false;
-    for (int b = 0; b < s.count() && !moved; ++b) {
-      if (b == l) continue;
-      for (int j = -1; j < s.size(b) && !moved; ++j) moved = try_move(s, l, b, Relocate{l, s.pos_of(u), 1, b, j, false});
-    }
+    for (int b = 0; b < s.count() && !moved; ++b)
+      if (b != l) moved = relocate_anywhere(s, l, s.pos_of(u), b);
     improved |= moved;
   }
   return improved;
+}
+
+// The first accepted Relocate{a, i, 1, b, j, false} over j = -1 .. size(b) - 1, applied. The
+// lengths are evaluate(Relocate)'s, term for term (its segment-length term is 0 for one goal, and
+// adding 0 changes no sum), with the removal from route a computed once: the focus step spends
+// most of its time here (measured: a third of a local search at n = 3000, k = 5).
+bool LocalSearch::relocate_anywhere(Routes& s, int a, int i, int b) {
+  const int u = s.at(a, i), before = s.at(a, i - 1), after = s.at(a, i + 1);
+  Lengths len;
+  len.a = s.length(a) - ins_.d(before, u) - ins_.d(u, after) + ins_.d(before, after);
+  const std::vector<int>& rb = s.route(b);
+  const int nb = s.size(b);
+  const double length_b = s.length(b);
+  int x = ins_.start(b);
+  for (int j = -1; j < nb; ++j) {
+    const int y = j + 1 < nb ? rb[static_cast<size_t>(j + 1)] : ins_.end(b);
+    len.b = length_b - ins_.d(x, y) + ins_.d(x, u) + ins_.d(u, y);
+    if (accepts(s, a, b, len)) {
+      apply(s, Relocate{a, i, 1, b, j, false});
+      s.finish();
+      return true;
+    }
+    x = y;
+  }
+  return false;
 }
 
 // Every 2-opt and or-opt of the longest route (not only between neighbours): O(size^2) moves on
@@ -127,14 +162,23 @@ bool LocalSearch::run(Routes& s, std::mt19937_64& rng, const StopCondition& stop
   std::iota(order_.begin(), order_.end(), 1);
   std::shuffle(order_.begin(), order_.end(), rng);
   tested_.assign(order_.size() + 1, -1);
-  bool stopped = false;
+  seen_.assign(order_.size() + 1, -1);
+  bool stopped = false, local = false;
   while (true) {
-    bool improved = granular_pass(s, stop, stopped);
+    bool improved = granular_pass(s, stop, local, stopped);
     if (stopped) return false;
+    if (params_.local_passes) {
+      // After an improving pass, rescan only where something changed; once that converges, one
+      // full pass confirms (or finds more, then local passes again).
+      const bool full_next = !improved && local;
+      local = improved;
+      if (improved || full_next) continue;
+    }
     if (!improved && params_.focus && s.count() > 1) improved = focus_on_longest(s, stop, stopped);
     if (!improved && !stopped && params_.focus >= 2) improved = improve_longest_route(s);
     if (stopped) return false;
     if (!improved) return true;
+    local = params_.local_passes != 0;
   }
 }
 

@@ -26,12 +26,14 @@ class LocalSearch {
   bool accepts(const Routes& s, int a, int b, const Lengths& len) const;
 
  private:
-  bool granular_pass(Routes& s, const StopCondition& stop, bool& stopped);
+  bool granular_pass(Routes& s, const StopCondition& stop, bool local, bool& stopped);
+  bool scan_pair(const Routes& s, int u, int v, bool local, long full_last, long local_last) const;
   bool moves_around(Routes& s, int u, int v);
   bool same_route_moves(Routes& s, int u, int v);
   bool other_route_moves(Routes& s, int u, int v);
   bool into_empty_route(Routes& s, int u);
   bool focus_on_longest(Routes& s, const StopCondition& stop, bool& stopped);
+  bool relocate_anywhere(Routes& s, int a, int i, int b);
   bool improve_longest_route(Routes& s);
   template <class Move>
   bool try_move(Routes& s, int a, int b, const Move& m);
@@ -39,7 +41,8 @@ class LocalSearch {
   const Instance& ins_;
   const HgsParams& params_;
   std::vector<int> order_;
-  std::vector<long> tested_;  ///< Routes::clock() when each goal was last scanned (-1: never)
+  std::vector<long> tested_;  ///< Routes::clock() when each goal was last scanned in a full pass (-1: never)
+  std::vector<long> seen_;    ///< Routes::clock() when each goal was last scanned in any pass (-1: never)
 };
 
 }  // namespace polymtsp::solvers::hgs

@@ -66,6 +66,11 @@ struct HgsParams {
   /// 1: after each granular descent, try every relocation of the longest route's goals into
   /// every position of the other routes (focus on the longest route); 0: granular moves only.
   int focus = 1;
+  /// 1: after an improving granular pass, the next pass rescans only goals whose neighbourhood
+  /// (route, neighbours, the 3 goals after them) or whose neighbours' neighbourhoods changed, and
+  /// a full pass confirms once those converge; 0: every pass is full (rescans every goal of every
+  /// changed route, i.e. nearly all goals when routes are few and long).
+  int local_passes = 1;
   /// 1: the granular search also tries cross-exchanges of segments of up to 3 goals between two
   /// routes (moves/cross_exchange.cpp), 0: not.
   int cross_exchange = 0;

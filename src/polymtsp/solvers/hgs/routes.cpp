@@ -1,5 +1,7 @@
 #include "polymtsp/solvers/hgs/routes.hpp"
 
+#include <algorithm>
+
 namespace polymtsp::solvers::hgs {
 
 double route_length(const Instance& ins, int r, const std::vector<int>& goals) {
@@ -14,8 +16,26 @@ Routes::Routes(const Instance& ins, std::vector<std::vector<int>> routes)
   changed_.assign(routes_.size(), 0);
   route_of_.assign(static_cast<size_t>(ins.goals()) + 1, -1);
   pos_of_.assign(static_cast<size_t>(ins.goals()) + 1, -1);
+  pred_.assign(static_cast<size_t>(ins.goals()) + 1, -1);
+  succ_.assign(static_cast<size_t>(ins.goals()) + 1, -1);
+  touched_.assign(static_cast<size_t>(ins.goals()) + 1, 0);
   for (int r = 0; r < count(); ++r) refresh(r);
   finish();
+}
+
+// Before refresh(r): stamps each goal of route r whose route or neighbours differ from the last
+// refresh, and the 3 goals before it. Neighbours compare as an unordered pair: a 2-opt reverses
+// its segment without changing the inner goals' neighbourhoods.
+void Routes::mark_touched(int r) {
+  const std::vector<int>& g = routes_[static_cast<size_t>(r)];
+  const int n = size(r);
+  for (int p = 0; p < n; ++p) {
+    const size_t u = static_cast<size_t>(g[static_cast<size_t>(p)]);
+    const int a = at(r, p - 1), b = at(r, p + 1);
+    const bool same = route_of_[u] == r && ((pred_[u] == a && succ_[u] == b) || (pred_[u] == b && succ_[u] == a));
+    if (same) continue;
+    for (int q = std::max(0, p - 3); q <= p; ++q) touched_[static_cast<size_t>(g[static_cast<size_t>(q)])] = clock_;
+  }
 }
 
 void Routes::refresh(int r) {
@@ -30,6 +50,8 @@ void Routes::refresh(int r) {
     prev = g[p];
     route_of_[static_cast<size_t>(g[p])] = r;
     pos_of_[static_cast<size_t>(g[p])] = static_cast<int>(p);
+    pred_[static_cast<size_t>(g[p])] = p == 0 ? ins_->start(r) : g[p - 1];
+    succ_[static_cast<size_t>(g[p])] = p + 1 == g.size() ? ins_->end(r) : g[p + 1];
   }
   len += ins_->d(prev, ins_->end(r));
   length_[static_cast<size_t>(r)] = len;
@@ -45,6 +67,7 @@ bool Routes::within_limits() const {
 void Routes::set_route(int r, std::vector<int> goals) {
   routes_[static_cast<size_t>(r)] = std::move(goals);
   changed_[static_cast<size_t>(r)] = ++clock_;
+  mark_touched(r);
   refresh(r);
 }
 

@@ -52,6 +52,10 @@ class Routes {
   /// routes did not change since it was last scanned need not be scanned again (Vidal 2022 §3.4).
   long clock() const { return clock_; }
   long changed(int r) const { return changed_[static_cast<size_t>(r)]; }
+  /// clock() when goal g's neighbourhood last changed: its route, its predecessor or successor,
+  /// or those of one of the 3 goals after it (the segments a move starting at g takes along).
+  /// Finer than changed(): with few long routes every route changes in every pass.
+  long touched(int g) const { return touched_[static_cast<size_t>(g)]; }
 
   /// Replaces route r's goals and refreshes its data (O(size)); call finish() after the last.
   void set_route(int r, std::vector<int> goals);
@@ -60,11 +64,14 @@ class Routes {
 
  private:
   void refresh(int r);
+  void mark_touched(int r);
   const Instance* ins_;
   std::vector<std::vector<int>> routes_;
   std::vector<std::vector<double>> prefix_;
   std::vector<double> length_, cost_;
   std::vector<int> route_of_, pos_of_;
+  std::vector<int> pred_, succ_;  ///< each goal's neighbours in its route (ids) at the last refresh
+  std::vector<long> touched_;
   std::array<int, 3> top_{{0, -1, -1}};
   double total_ = 0;
   long clock_ = 0;
