@@ -240,6 +240,53 @@ TEST(HgsLocalSearch, LocalPassesEndAtAGranularLocalOptimum) {
   }
 }
 
+// The repair after a kick (descend_locally) works on a local optimum: a goal moved far away is
+// brought back to a lexicographically better solution (longest route, then total), every goal
+// stays once, the route data stay consistent, and with nothing changed it changes nothing.
+TEST(HgsLocalSearch, LocalDescentRepairsAKickAndLeavesAnOptimumAlone) {
+  const paths::EuclideanOracle o = random_oracle(300, 0, 41);
+  const Instance ins = instance_of(o, 300, std::vector<RobotSpec>(3));
+  std::mt19937_64 rng(5);
+  std::vector<int> g(300);
+  std::iota(g.begin(), g.end(), 1);
+  std::vector<std::vector<int>> r(3);
+  for (size_t i = 0; i < g.size(); ++i) r[i % 3].push_back(g[i]);
+  Routes best(ins, r);
+  HgsParams prm;
+  LocalSearch ls(ins, prm);
+  const StopCondition stop;
+  ASSERT_TRUE(ls.run(best, rng, stop));
+  Routes same = best;
+  ls.mark_seen(same);
+  ASSERT_TRUE(ls.descend_locally(same, stop));
+  EXPECT_EQ(same.all(), best.all());
+  for (int trial = 0; trial < 30; ++trial) {
+    Routes s = best;
+    ls.mark_seen(s);
+    const int a = trial % 3, b = (trial + 1) % 3;
+    std::vector<int> ra = s.route(a), rb = s.route(b);
+    const int u = ra[static_cast<size_t>(trial % static_cast<int>(ra.size()))];
+    ra.erase(std::find(ra.begin(), ra.end(), u));
+    rb.insert(rb.begin() + static_cast<long>(rb.size() / 2), u);  // into the middle of another route
+    s.set_route(a, ra);
+    s.set_route(b, rb);
+    s.finish();
+    const double kicked_max = s.max_cost(), kicked_total = s.total_cost();
+    ASSERT_TRUE(ls.descend_locally(s, stop));
+    EXPECT_TRUE(s.max_cost() < kicked_max - ins.eps() ||
+                (s.max_cost() <= kicked_max + ins.eps() && s.total_cost() < kicked_total - ins.eps()))
+        << "trial " << trial;
+    EXPECT_TRUE(s.touch_log().empty());
+    std::vector<int> seen;
+    for (int q = 0; q < s.count(); ++q) {
+      seen.insert(seen.end(), s.route(q).begin(), s.route(q).end());
+      EXPECT_NEAR(s.length(q), route_length(ins, q, s.route(q)), 1e-9 * s.length(q));
+    }
+    std::sort(seen.begin(), seen.end());
+    EXPECT_EQ(seen, g);
+  }
+}
+
 namespace {
 
 SolveResult run_hgs(const paths::Oracle& o, int goals, const std::vector<RobotSpec>* fleet, int k, uint64_t seed, HgsParams prm,
@@ -294,6 +341,18 @@ TEST(HgsSolver, SameSeedAndIterationsSamePlan) {
   EXPECT_EQ(a.iterations, 60);
   const SolveResult c = run_hgs(o, 120, nullptr, 4, 10, prm);
   EXPECT_NE(a.tours, c.tours) << "another seed explores otherwise";
+}
+
+TEST(HgsSolver, KicksAreDeterministicPerSeedAndIterations) {
+  const paths::EuclideanOracle o = random_oracle(150, 0, 7);
+  HgsParams prm;
+  prm.iterations = 30;
+  prm.kick_rate = 0.3;
+  const SolveResult a = run_hgs(o, 150, nullptr, 3, 2, prm), b = run_hgs(o, 150, nullptr, 3, 2, prm);
+  EXPECT_EQ(a.tours, b.tours);
+  prm.kick_rate = 0;
+  const SolveResult c = run_hgs(o, 150, nullptr, 3, 2, prm);
+  EXPECT_NE(a.tours, c.tours) << "the kicks change the search";
 }
 
 TEST(HgsSolver, HonoursATimeLimitAt3000Goals) {

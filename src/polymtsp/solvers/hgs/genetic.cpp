@@ -79,6 +79,61 @@ void Genetic::consider(const Individual& ind) {
   }
 }
 
+// A double bridge inside one route (Martin, Otto & Felten 1991): two consecutive segments of
+// 1..kick_length goals each, the first starting at a goal drawn uniformly, trade places
+// (A B C D -> A C B D); orientation is kept, so it is no 2-opt or or-opt move the local search
+// undoes at once. A route too short for it is left as it is.
+void Genetic::double_bridge(Routes& s) {
+  const int g = std::uniform_int_distribution<int>(1, ins_.goals())(rng_);
+  const int r = s.route_of(g), p = s.pos_of(g), rest = s.size(r) - p;
+  if (rest < 2) return;
+  const int most = std::min(params_.kick_length, rest - 1);
+  const int l1 = std::uniform_int_distribution<int>(1, most)(rng_);
+  const int l2 = std::uniform_int_distribution<int>(1, std::min(params_.kick_length, rest - l1))(rng_);
+  std::vector<int> goals = s.route(r);
+  const auto b = goals.begin() + p;
+  std::rotate(b, b + l1, b + l1 + l2);
+  s.set_route(r, std::move(goals));
+  s.finish();
+}
+
+// Iterated local search on the best individual (Lourenco, Martin & Stutzle 2003): each kick is
+// repaired by local passes, which rescan only around its junctions (Routes::touched), and kept
+// when better (longest route, then total). At n in the thousands an offspring's education takes
+// about a second and is rarely better than its parents (measured at n = 6000, k = 5: no offspring
+// improved on the first educated individual in 7 s), while a kick and its repair take
+// milliseconds.
+void Genetic::kick_best() {
+  const double kicks = std::ceil(params_.kick_rate * ins_.goals());
+  if (kicks <= 0 || !best_) return;
+  Routes s(ins_, best_->routes);
+  bool improved = false;
+  for (double t = 0; t < kicks; ++t) {
+    if (stop_.expired()) {
+      stopped_ = true;
+      break;
+    }
+    Routes trial = s;
+    ls_.mark_seen(trial);
+    double_bridge(trial);
+    if (!ls_.descend_locally(trial, stop_)) {
+      stopped_ = true;
+      break;
+    }
+    const double eps = ins_.eps();
+    const bool lower = trial.max_cost() < s.max_cost() - eps ||
+                       (trial.max_cost() <= s.max_cost() + eps && trial.total_cost() < s.total_cost() - eps);
+    if (lower) {
+      s = std::move(trial);
+      improved = true;
+    }
+  }
+  if (!improved) return;
+  Individual ind = Individual::from(s);
+  consider(ind);
+  population_.add(std::move(ind));
+}
+
 bool Genetic::initial_population() {
   // Each (re)start's constructions get at most initial_share of the limit (infinite without one).
   const double until = std::isinf(stop_.limit()) ? stop_.limit() : stop_.elapsed() + params_.initial_share * stop_.limit();
@@ -87,6 +142,10 @@ bool Genetic::initial_population() {
     Individual ind = educate(nearest_neighbour_tour(i == 0 && !best_ ? 0.0 : params_.init_noise));
     consider(ind);
     population_.add(std::move(ind));
+    if (stopped_) return false;
+    // Kicks from the first individual on: at n = 6000 one education takes seconds, and a 10 s
+    // budget was spent on two initial individuals before any kick (measured).
+    kick_best();
     if (stopped_) return false;
   }
   return true;
@@ -111,6 +170,8 @@ Individual Genetic::run(SolveStatus& status, int& iterations, const std::vector<
       Individual child = educate(order_crossover(a.tour, b.tour, rng_));
       consider(child);
       population_.add(std::move(child));
+      if (stopped_) break;
+      kick_best();
       if (stopped_) break;
       if (observer_) {
         Snapshot snap;

@@ -4,7 +4,8 @@
 // nearest-neighbour tours), then
 // per iteration two parents by tournament, order crossover, Split, local search (education),
 // insertion and survivor selection; a restart (new population, best kept) after `restart_after`
-// iterations without a better best solution.
+// iterations without a better best solution. After each offspring, `kicks` steps of iterated
+// local search on the best individual.
 #include <optional>
 #include <random>
 
@@ -39,6 +40,8 @@ class Genetic {
   std::vector<int> nearest_neighbour_tour(double noise);
   bool initial_population();
   void consider(const Individual& ind);
+  void kick_best();
+  void double_bridge(Routes& s);
 
   const Instance& ins_;
   const HgsParams& params_;

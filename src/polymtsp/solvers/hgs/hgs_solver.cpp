@@ -97,6 +97,16 @@ std::vector<ParamSpec> param_specs(const HgsParams& d) {
        "",
        "1: after an improving pass rescan only goals whose neighbourhood changed, then confirm with a full pass",
        {}},
+      {"kick_rate",
+       ParamType::Real,
+       0,
+       1e6,
+       d.kick_rate,
+       "kicks per goal",
+       "iterated local search after each educated individual: ceil(kick_rate x goals) kicks (double bridge in a route, local "
+       "repair) on the best",
+       {}},
+      {"kick_length", ParamType::Integer, 1, kMax, d.kick_length, "goals", "longest segment a kick moves", {}},
       {"focus", ParamType::Integer, 0, 2, d.focus, "", "1: relocate the longest route's goals to every position", {}},
   };
 }
@@ -118,6 +128,8 @@ HgsParams params_from(const ParamValues& v) {
   p.focus = v.integer("focus");
   p.cross_exchange = v.integer("cross_exchange");
   p.local_passes = v.integer("local_passes");
+  p.kick_rate = v.real("kick_rate");
+  p.kick_length = v.integer("kick_length");
   p.seed_max_goals = v.integer("seed_max_goals");
   p.seed_solver = v.choice("seed_solver");
   p.pair_acceptance = v.integer("pair_acceptance");

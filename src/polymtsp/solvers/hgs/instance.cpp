@@ -91,6 +91,9 @@ std::optional<Instance> Instance::build(const paths::Oracle& oracle, double scal
     }
     ins.neighbours_[static_cast<size_t>(u)].assign(others.begin(), others.begin() + std::max(g, 0));
   }
+  ins.listed_by_.assign(static_cast<size_t>(goals) + 1, {});
+  for (int u = 1; u <= goals; ++u)
+    for (int v : ins.neighbours_[static_cast<size_t>(u)]) ins.listed_by_[static_cast<size_t>(v)].push_back(u);
   return ins;
 }
 

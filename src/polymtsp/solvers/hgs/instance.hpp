@@ -63,6 +63,9 @@ class Instance {
   /// The goals nearest to goal g (at most `granularity`), nearest first.
   const std::vector<int>& neighbours(int g) const { return neighbours_[static_cast<size_t>(g)]; }
 
+  /// The goals whose neighbour lists hold goal g (the reverse lists), ascending.
+  const std::vector<int>& listed_by(int g) const { return listed_by_[static_cast<size_t>(g)]; }
+
   /// A length the search treats as zero (rounding of sums of floats), map units scaled to time.
   double eps() const { return eps_; }
 
@@ -79,6 +82,7 @@ class Instance {
   std::vector<int> slot_;                ///< matrix row (and column) of each id
   std::vector<float> dist_;
   std::vector<std::vector<int>> neighbours_;
+  std::vector<std::vector<int>> listed_by_;
 };
 
 }  // namespace polymtsp::solvers::hgs

@@ -34,9 +34,11 @@ bool LocalSearch::same_route_moves(Routes& s, int u, int v) {
           if (c == 1 && rev) continue;
           if (try_move(s, r, r, OrOpt{r, pu, c, j, rev})) return true;
         }
-  // 2-opt making u and v adjacent.
-  if (pu < pv) return try_move(s, r, r, TwoOpt{r, pu, pv});
-  return try_move(s, r, r, TwoOpt{r, pv, pu});
+  // 2-opt making u and v adjacent, both ways: exchanging the edges after u and v, or the edges
+  // before them (with only the first, half of the neighbour-list 2-opt moves were never tried).
+  const int lo = std::min(pu, pv), hi = std::max(pu, pv);
+  if (try_move(s, r, r, TwoOpt{r, lo, hi})) return true;
+  return try_move(s, r, r, TwoOpt{r, lo - 1, hi - 1});
 }
 
 bool LocalSearch::other_route_moves(Routes& s, int u, int v) {
@@ -77,6 +79,18 @@ bool LocalSearch::scan_pair(const Routes& s, int u, int v, bool local, long full
   return full_last < 0 || s.changed(s.route_of(u)) > full_last || s.changed(s.route_of(v)) > full_last;
 }
 
+// The moves around u and each of its neighbours that scan_pair selects; stamps u as scanned.
+bool LocalSearch::scan_goal(Routes& s, int u, bool local) {
+  const size_t i = static_cast<size_t>(u);
+  const long full_last = tested_[i], local_last = seen_[i];
+  seen_[i] = s.clock();
+  if (!local) tested_[i] = s.clock();
+  bool improved = false;
+  for (int v : ins_.neighbours(u))
+    if (scan_pair(s, u, v, local, full_last, local_last)) improved |= moves_around(s, u, v);
+  return into_empty_route(s, u) || improved;
+}
+
 bool LocalSearch::granular_pass(Routes& s, const StopCondition& stop, bool local, bool& stopped) {
   bool improved = false;
   for (int u : order_) {
@@ -84,15 +98,36 @@ bool LocalSearch::granular_pass(Routes& s, const StopCondition& stop, bool local
       stopped = true;
       return improved;
     }
-    const size_t i = static_cast<size_t>(u);
-    const long full_last = tested_[i], local_last = seen_[i];
-    seen_[i] = s.clock();
-    if (!local) tested_[i] = s.clock();
-    for (int v : ins_.neighbours(u))
-      if (scan_pair(s, u, v, local, full_last, local_last)) improved |= moves_around(s, u, v);
-    improved |= into_empty_route(s, u);
+    improved |= scan_goal(s, u, local);
   }
   return improved;
+}
+
+void LocalSearch::queue_touched(Routes& s) {
+  auto push = [&](int g) {
+    if (queued_[static_cast<size_t>(g)]) return;
+    queued_[static_cast<size_t>(g)] = 1;
+    work_.push_back(g);
+  };
+  for (int g : s.touch_log()) {
+    push(g);
+    for (int u : ins_.listed_by(g)) push(u);
+  }
+  s.clear_touch_log();
+}
+
+bool LocalSearch::descend_locally(Routes& s, const StopCondition& stop) {
+  queued_.assign(static_cast<size_t>(ins_.goals()) + 1, 0);
+  work_.clear();
+  queue_touched(s);
+  for (size_t next = 0; next < work_.size(); ++next) {
+    if (next % 64 == 0 && stop.expired()) return false;
+    const int u = work_[next];
+    queued_[static_cast<size_t>(u)] = 0;
+    scan_goal(s, u, true);
+    queue_touched(s);
+  }
+  return true;
 }
 
 // Focus on the longest route: its goals are tried at every position of every other route, not
@@ -157,6 +192,16 @@ bool LocalSearch::improve_longest_route(Routes& s) {
   return false;
 }
 
+void LocalSearch::mark_seen(Routes& s) {
+  if (order_.size() != static_cast<size_t>(ins_.goals())) {
+    order_.resize(static_cast<size_t>(ins_.goals()));
+    std::iota(order_.begin(), order_.end(), 1);
+  }
+  seen_.assign(order_.size() + 1, s.clock());
+  tested_.assign(order_.size() + 1, s.clock());
+  s.clear_touch_log();
+}
+
 bool LocalSearch::run(Routes& s, std::mt19937_64& rng, const StopCondition& stop) {
   order_.resize(static_cast<size_t>(ins_.goals()));
   std::iota(order_.begin(), order_.end(), 1);
@@ -166,6 +211,7 @@ bool LocalSearch::run(Routes& s, std::mt19937_64& rng, const StopCondition& stop
   bool stopped = false, local = false;
   while (true) {
     bool improved = granular_pass(s, stop, local, stopped);
+    s.clear_touch_log();  // only descend_locally reads it
     if (stopped) return false;
     if (params_.local_passes) {
       // After an improving pass, rescan only where something changed; once that converges, one

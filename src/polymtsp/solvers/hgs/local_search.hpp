@@ -22,11 +22,21 @@ class LocalSearch {
   /// improved). Goals are scanned in an order drawn from `rng`.
   bool run(Routes& s, std::mt19937_64& rng, const StopCondition& stop);
 
+  /// The repair after a kick: the local rule (scan_pair) applied to a work list of the goals
+  /// stamped after the last mark_seen(s) and the goals listing them as neighbours, refilled from
+  /// each applied move's stamps, until it is empty (no confirming full pass, no focus): the cost
+  /// follows the size of the change, not n. False when `stop` expired.
+  bool descend_locally(Routes& s, const StopCondition& stop);
+  /// Makes every goal of `s` count as scanned now (before a kick).
+  void mark_seen(Routes& s);
+
   /// The acceptance rule for a move changing routes a and b (a == b: one route) to `len`.
   bool accepts(const Routes& s, int a, int b, const Lengths& len) const;
 
  private:
   bool granular_pass(Routes& s, const StopCondition& stop, bool local, bool& stopped);
+  bool scan_goal(Routes& s, int u, bool local);
+  void queue_touched(Routes& s);
   bool scan_pair(const Routes& s, int u, int v, bool local, long full_last, long local_last) const;
   bool moves_around(Routes& s, int u, int v);
   bool same_route_moves(Routes& s, int u, int v);
@@ -42,6 +52,8 @@ class LocalSearch {
   const HgsParams& params_;
   std::vector<int> order_;
   std::vector<long> tested_;  ///< Routes::clock() when each goal was last scanned in a full pass (-1: never)
+  std::vector<int> work_;     ///< descend_locally's work list
+  std::vector<char> queued_;  ///< goals on it
   std::vector<long> seen_;    ///< Routes::clock() when each goal was last scanned in any pass (-1: never)
 };
 

@@ -71,6 +71,19 @@ struct HgsParams {
   /// a full pass confirms once those converge; 0: every pass is full (rescans every goal of every
   /// changed route, i.e. nearly all goals when routes are few and long).
   int local_passes = 1;
+  /// Iterated local search on the best individual after each educated individual (initial or
+  /// offspring): ceil(kick_rate x goals) kicks, each a double bridge inside one route repaired by
+  /// local passes and kept when better (genetic.cpp); kicks per goal, >= 0 (0: none). Per goal so
+  /// that the work per offspring follows n. Measured with fixed counts (docs/RESULTS.md "Kicks"):
+  /// set S at 1 s x 3 seeds, mean gap 0.59 % without kicks, 0.24 % with 100 and 0.27 % with 1000
+  /// per offspring (0.3-20 per goal); n = 1000 / 3000 / 6000 at 10 s, 100 kicks -0.07 / -3.57 /
+  /// +2.00 %, 1000 kicks -0.89 / -3.21 / -0.11 % against the best of every solver at 100 s without
+  /// kicks. 0.25 keeps the iteration budget's time moderate at small n, where a kick disturbs most
+  /// of a route (warehouse, 41 goals, 3000 iterations: 1.6 s CPU without kicks, 8.0 s with 0.25,
+  /// 26 s with 1).
+  double kick_rate = 0.25;
+  /// Longest segment a kick moves, goals, >= 1.
+  int kick_length = 30;
   /// 1: the granular search also tries cross-exchanges of segments of up to 3 goals between two
   /// routes (moves/cross_exchange.cpp), 0: not.
   int cross_exchange = 0;

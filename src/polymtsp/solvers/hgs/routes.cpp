@@ -34,7 +34,10 @@ void Routes::mark_touched(int r) {
     const int a = at(r, p - 1), b = at(r, p + 1);
     const bool same = route_of_[u] == r && ((pred_[u] == a && succ_[u] == b) || (pred_[u] == b && succ_[u] == a));
     if (same) continue;
-    for (int q = std::max(0, p - 3); q <= p; ++q) touched_[static_cast<size_t>(g[static_cast<size_t>(q)])] = clock_;
+    for (int q = std::max(0, p - 3); q <= p; ++q) {
+      touched_[static_cast<size_t>(g[static_cast<size_t>(q)])] = clock_;
+      touch_log_.push_back(g[static_cast<size_t>(q)]);
+    }
   }
 }
 

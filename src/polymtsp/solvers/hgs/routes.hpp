@@ -56,6 +56,9 @@ class Routes {
   /// or those of one of the 3 goals after it (the segments a move starting at g takes along).
   /// Finer than changed(): with few long routes every route changes in every pass.
   long touched(int g) const { return touched_[static_cast<size_t>(g)]; }
+  /// Every goal stamped since the last clear_touch_log(), in stamping order (with repeats).
+  const std::vector<int>& touch_log() const { return touch_log_; }
+  void clear_touch_log() { touch_log_.clear(); }
 
   /// Replaces route r's goals and refreshes its data (O(size)); call finish() after the last.
   void set_route(int r, std::vector<int> goals);
@@ -72,6 +75,7 @@ class Routes {
   std::vector<int> route_of_, pos_of_;
   std::vector<int> pred_, succ_;  ///< each goal's neighbours in its route (ids) at the last refresh
   std::vector<long> touched_;
+  std::vector<int> touch_log_;
   std::array<int, 3> top_{{0, -1, -1}};
   double total_ = 0;
   long clock_ = 0;
