@@ -42,9 +42,12 @@ static void BM_PreprocessStarGrid(benchmark::State& state) {
     state.counters["edges"] = static_cast<double>(o.stats().edges);
     state.counters["vis_s"] = o.stats().visibility_seconds;
     state.counters["fields_s"] = o.stats().fields_seconds;
+    // CPU ms per field (all threads' CPU time of the fields stage / cities): robust to a busy VM.
+    state.counters["field_cpu_ms"] = o.stats().fields_cpu_seconds * 1000.0 / n;
   }
 }
 BENCHMARK(BM_PreprocessStarGrid)
+    ->Args({40, 2000, 1})
     ->Args({40, 2000, 2})
     ->Args({100, 5000, 2})
     ->Unit(benchmark::kMillisecond)

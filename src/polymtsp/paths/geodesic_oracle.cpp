@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <iterator>
 #include <limits>
 #include <thread>
@@ -194,8 +195,10 @@ GeodesicOracle::GeodesicOracle(const mesh::Environment& env, std::vector<Point> 
   build_graph(stats_.threads);
   stats_.visibility_seconds = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
   build_fields(stats_.threads, layout ? *layout : field_layout(V_, n_));
   stats_.fields_seconds = seconds_since(t0);
+  stats_.fields_cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   run_stage(progress_, PreprocessStage::FieldChecks, [&] {
     check_connected();
     build_cell_bounds();

@@ -30,7 +30,8 @@ struct GeodesicStats {
   long long edges = 0;            ///< directed edges stored in the graph
   long long cone_entries = 0;     ///< visibility-index entries (cells seen by reflex vertices and cities)
   double visibility_seconds = 0;  ///< building the visibility graph
-  double fields_seconds = 0;      ///< Dijkstra from every city
+  double fields_seconds = 0;      ///< Dijkstra from every city (wall)
+  double fields_cpu_seconds = 0;  ///< the same, process CPU seconds (all threads; std::clock)
   int threads = 1;
 };
 
