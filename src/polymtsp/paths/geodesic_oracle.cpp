@@ -24,6 +24,7 @@ using geometry::orientation;
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr size_t kEdgeRecordBytes = 16;  // sizeof(GeodesicOracle::Edge), checked in index_graph
 
 int resolve_threads(int threads) {
   if (threads > 0) return threads;
@@ -146,9 +147,9 @@ double field_bytes(int vertices, int cities) {
 }
 
 double GraphEstimate::megabytes() const {
-  // Per edge: the build list's pair, the final target and length, and the compact layout's
-  // in-list entry and position (counted in either layout).
-  return (edges * (sizeof(std::pair<int, double>) + sizeof(int) + sizeof(double) + sizeof(int) + sizeof(uint16_t)) +
+  // Per edge: the build list's pair, the final edge record (target, length, in-list position)
+  // and the compact layout's in-list entry (counted in either layout).
+  return (edges * (sizeof(std::pair<int, double>) + kEdgeRecordBytes + sizeof(int)) +
           cones * (sizeof(ConeRecord) + VisibilityIndex::bytes_per_entry())) /
          (1024.0 * 1024.0);
 }
@@ -267,13 +268,10 @@ void GeodesicOracle::index_graph(std::vector<std::vector<std::pair<int, double>>
                           return e.first < V_ && P.is_reflex(e.first);
                         }));
   }
-  adj_to_.resize(adj_start_[N_]);
-  adj_len_.resize(adj_start_[N_]);
+  static_assert(sizeof(Edge) == kEdgeRecordBytes, "GraphEstimate::megabytes counts 16-byte edge records");
+  adj_.resize(adj_start_[N_]);
   for (int u = 0; u < N_; ++u)
-    for (size_t k = 0; k < adj[u].size(); ++k) {
-      adj_to_[adj_start_[u] + k] = adj[u][k].first;
-      adj_len_[adj_start_[u] + k] = adj[u][k].second;
-    }
+    for (size_t k = 0; k < adj[u].size(); ++k) adj_[adj_start_[u] + k] = {adj[u][k].second, adj[u][k].first, 0};
   stats_.edges = adj_start_[N_];
 }
 
@@ -284,6 +282,7 @@ void GeodesicOracle::index_graph(std::vector<std::vector<std::pair<int, double>>
 struct GeodesicOracle::DijkstraScratch {
   std::vector<std::pair<double, int>> heap;  // (key, node)
   std::vector<int> pos;                      // node -> index in heap, -1 when not in it
+  std::vector<int> hits;                     // dijkstra: the improving edges of the popped node
 
   void push_or_decrease(int node, double key) {
     int i = pos[node];
@@ -302,6 +301,7 @@ struct GeodesicOracle::DijkstraScratch {
     return top;
   }
   bool empty() const { return heap.empty(); }
+  int top() const { return heap.front().second; }
 
  private:
   void place(int i, double key, int node) {
@@ -343,26 +343,46 @@ void GeodesicOracle::dijkstra(int source, const std::vector<std::pair<int, doubl
   dist[source] = 0.0;
   if (scratch.pos.size() != static_cast<size_t>(N_)) scratch.pos.assign(N_, -1);
   scratch.heap.clear();
+  const Edge* const edge = adj_.data();
   // Only reflex vertices are expanded; cities and convex vertices are sinks. Each node's edges
   // list its reflex targets first (adj_relay_end_), so the sinks need no test.
-  // k: the edge's index (its in-list position is adj_in_pos_[k]); -1 for the source's edges.
-  auto relax = [&](int u, double du, int w, double len, bool relay, int k) {
-    const double nd = du + len;
-    if (nd < dist[w]) {
-      dist[w] = nd;
-      if (pred) pred[w] = u;
-      if (code) code[w] = k < 0 ? PredRow::kSourceCode : adj_in_pos_[k];
-      if (relay) scratch.push_or_decrease(w, nd);
-    }
+  // k: the edge's index in adj_; -1 for the source's edges.
+  auto improve = [&](int u, int w, double nd, bool relay, int k) {
+    dist[w] = nd;
+    if (pred) pred[w] = u;
+    if (code) code[w] = k < 0 ? PredRow::kSourceCode : edge[k].in_pos;
+    if (relay) scratch.push_or_decrease(w, nd);
   };
   const auto& P = env_->partition();
-  for (const auto& [w, len] : source_adj) relax(source, 0.0, w, len, w < V_ && P.is_reflex(w), -1);
+  for (const auto& [w, l] : source_adj)
+    if (const double nd = 0.0 + l; nd < dist[w]) improve(source, w, nd, w < V_ && P.is_reflex(w), -1);
+  std::vector<int>& hits = scratch.hits;
   while (!scratch.empty()) {
     const int u = scratch.pop();
     const double d = dist[u];
-    const int relay_end = adj_relay_end_[u];
-    for (int k = adj_start_[u]; k < relay_end; ++k) relax(u, d, adj_to_[k], adj_len_[k], true, k);
-    for (int k = relay_end; k < adj_start_[u + 1]; ++k) relax(u, d, adj_to_[k], adj_len_[k], false, k);
+    const int begin = adj_start_[u], relay_end = adj_relay_end_[u], end = adj_start_[u + 1];
+    // The next node to pop is most likely the heap's top now: start fetching its edges (a row
+    // is ~10 cache lines at a random place of the edge array) while u's are relaxed.
+    if (!scratch.empty()) {
+      const int v = scratch.top();
+      const char* first = reinterpret_cast<const char*>(edge + adj_start_[v]);
+      const char* last = reinterpret_cast<const char*>(edge + adj_start_[v + 1]);
+      for (const char* line = first; line < last; line += 64) __builtin_prefetch(line);
+    }
+    if (hits.size() < static_cast<size_t>(end - begin)) hits.resize(end - begin);
+    // Two passes over u's edges, the same relaxations in the same order as one: the first only
+    // collects the edges that improve their target's current value, without branches (about one
+    // edge in five does; a branch per edge mispredicted and serialised the dist[] loads), the
+    // second re-tests each (an earlier update may have lowered a repeated target) and applies it.
+    int m = 0;
+    for (int k = begin; k < end; ++k) {
+      hits[m] = k;
+      m += (d + edge[k].len < dist[edge[k].to]) ? 1 : 0;
+    }
+    for (int i = 0; i < m; ++i) {
+      const int k = hits[i], w = edge[k].to;
+      if (const double nd = d + edge[k].len; nd < dist[w]) improve(u, w, nd, k < relay_end, k);
+    }
   }
 }
 
@@ -371,15 +391,14 @@ void GeodesicOracle::build_in_lists() {
   // field's own city is PredRow::kSourceCode), and each edge's position in its target's list.
   in_start_.assign(N_ + 1, 0);
   for (int u = 0; u < V_; ++u)
-    for (int k = adj_start_[u]; k < adj_start_[u + 1]; ++k) ++in_start_[adj_to_[k] + 1];
+    for (int k = adj_start_[u]; k < adj_start_[u + 1]; ++k) ++in_start_[adj_[k].to + 1];
   for (int w = 0; w < N_; ++w) in_start_[w + 1] += in_start_[w];
   in_from_.resize(in_start_[N_]);
-  adj_in_pos_.assign(adj_to_.size(), 0);
   std::vector<int> fill(in_start_.begin(), in_start_.end() - 1);
   for (int u = 0; u < V_; ++u)
     for (int k = adj_start_[u]; k < adj_start_[u + 1]; ++k) {
-      const int w = adj_to_[k];
-      adj_in_pos_[k] = static_cast<uint16_t>(fill[w] - in_start_[w]);
+      const int w = adj_[k].to;
+      adj_[k].in_pos = static_cast<uint16_t>(fill[w] - in_start_[w]);
       in_from_[fill[w]++] = u;
     }
 }
@@ -399,7 +418,7 @@ void GeodesicOracle::allocate_fields(FieldLayout layout) {
     int max_in = 0;
     std::vector<int> in_degree(N_, 0);
     for (int u = 0; u < V_; ++u)
-      for (int k = adj_start_[u]; k < adj_start_[u + 1]; ++k) max_in = std::max(max_in, ++in_degree[adj_to_[k]]);
+      for (int k = adj_start_[u]; k < adj_start_[u + 1]; ++k) max_in = std::max(max_in, ++in_degree[adj_[k].to]);
     if (max_in >= PredRow::kSourceCode) layout_ = FieldLayout::Exact;  // 16-bit codes cannot name them
   }
   const bool compact = layout_ == FieldLayout::Compact;
@@ -432,7 +451,7 @@ void GeodesicOracle::build_fields(int threads, FieldLayout layout) {
       [&](int c, int t) {
         std::vector<std::pair<int, double>> src;
         const int u = V_ + c;
-        for (int k = adj_start_[u]; k < adj_start_[u + 1]; ++k) src.emplace_back(adj_to_[k], adj_len_[k]);
+        for (int k = adj_start_[u]; k < adj_start_[u + 1]; ++k) src.emplace_back(adj_[k].to, adj_[k].len);
         Work& wk = work[t];
         if (!compact) {
           dijkstra(u, src, &dist_[static_cast<size_t>(c) * N_], &pred_[static_cast<size_t>(c) * N_], wk.heap);

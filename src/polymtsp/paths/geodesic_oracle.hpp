@@ -77,9 +77,10 @@ struct GraphEstimate {
   double cones = 0;  ///< cone-index entries (scaled from the sample)
   int sampled = 0;   ///< sources expanded for the estimate
   int sources = 0;   ///< all sources (reflex vertices + cities)
-  /// Peak bytes while building, in MB: an edge is 16 bytes in the build lists + 12 in the final
-  /// arrays + 6 in the compact layout's in-lists, a cone 12 bytes recorded + 12 in the index (measured peak RSS on the 1000-hole
-  /// map: 924 MB for 986 MB estimated).
+  /// Peak bytes while building, in MB: an edge is 16 bytes in the build lists + 16 in the final
+  /// edge records + 4 in the compact layout's in-lists, a cone 12 bytes recorded + 12 in the
+  /// index (measured peak RSS on the 1000-hole map: 924 MB for 986 MB estimated, with 34 bytes
+  /// an edge before the 16-byte records).
   double megabytes() const;
 };
 
@@ -234,8 +235,14 @@ class GeodesicOracle final : public Oracle {
   std::unique_ptr<VisibilityIndex> vis_index_;  // cones of reflex vertices and cities, per cell
   std::vector<int> adj_start_;
   std::vector<int> adj_relay_end_;  // per node: end of its reflex targets in adj_to_ (sinks follow)
-  std::vector<int> adj_to_;
-  std::vector<double> adj_len_;
+  // One record per edge (16 bytes), so a Dijkstra's scan of a row reads one stream: the target
+  // and length, and (Compact) the edge's position in its target's in-list (build_in_lists).
+  struct Edge {
+    double len = 0;
+    int to = 0;
+    uint16_t in_pos = 0;
+  };
+  std::vector<Edge> adj_;
   FieldLayout layout_ = FieldLayout::Exact;
   FieldArray<double> dist_;           // Exact: n x N
   FieldArray<int> pred_;              // Exact: n x N
@@ -245,7 +252,6 @@ class GeodesicOracle final : public Oracle {
   std::vector<int> first_unreached_;  // per field c: the smallest city d > c it does not reach, or -1
   std::vector<int> in_start_;         // Compact: CSR of every node's reflex in-neighbours (ascending)
   std::vector<int> in_from_;
-  std::vector<uint16_t> adj_in_pos_;  // Compact: per edge, its position in its target's in-list
   // Bounds for skipping moves that round to nothing (move_toward_city): the largest finite
   // vertex value of each city's field (world units), and each cell's bounding-box diagonal
   // (world units; infinity when a vertex of the cell is not reachable from the cities).
