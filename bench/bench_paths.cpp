@@ -39,11 +39,12 @@ static void BM_PreprocessStarGrid(benchmark::State& state) {
     paths::GeodesicOracle o(env, cities, threads);
     benchmark::DoNotOptimize(o.city_distance(0, n - 1));
     state.counters["vertices"] = static_cast<double>(g) * g * 5 + 4;
+    state.counters["cities"] = o.city_count();  // at most the (g + 1)^2 grid corners
     state.counters["edges"] = static_cast<double>(o.stats().edges);
     state.counters["vis_s"] = o.stats().visibility_seconds;
     state.counters["fields_s"] = o.stats().fields_seconds;
     // CPU ms per field (all threads' CPU time of the fields stage / cities): robust to a busy VM.
-    state.counters["field_cpu_ms"] = o.stats().fields_cpu_seconds * 1000.0 / n;
+    state.counters["field_cpu_ms"] = o.stats().fields_cpu_seconds * 1000.0 / o.city_count();
   }
 }
 BENCHMARK(BM_PreprocessStarGrid)
