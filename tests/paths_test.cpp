@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <random>
 
@@ -244,6 +245,43 @@ TEST(Geodesic, CompactFieldsGiveTheSameExactAnswers) {
         ASSERT_NEAR(co.node_city(v, c), ex.node_city(v, c), 1e-6 * ex.node_city(v, c));
       }
     }
+  }
+}
+
+// The Dijkstra's bookkeeping (issue 16 item 3: one edge record per edge, improving edges filtered
+// before they are applied): every reached node's predecessor is the field's city or a reflex
+// vertex and gives its value exactly (the value is the predecessor's plus the segment length, the
+// same double sum), unreached nodes have none, and both layouts store the same predecessors.
+TEST(Geodesic, FieldPredecessorsReproduceEveryValueExactly) {
+  for (uint64_t seed = 60; seed <= 64; ++seed) {
+    SCOPED_TRACE(seed);
+    const mesh::Environment env(polymtsp::testing::random_domain(seed, 3 + seed % 3));
+    const auto cities = random_free_points(env.domain(), 15, seed);
+    const GeodesicOracle ex(env, cities, 2, {}, paths::FieldLayout::Exact);
+    const GeodesicOracle co(env, cities, 1, {}, paths::FieldLayout::Compact);
+    const auto& P = env.partition();
+    const int V = P.vertex_count(), N = V + 15;
+    const auto point = [&](int node) { return node < V ? P.point(node) : cities[node - V]; };
+    int reached = 0;
+    for (int c = 0; c < 15; ++c) {
+      const auto row = ex.field_row(c);
+      const auto pred = ex.pred_row(c), cpred = co.pred_row(c);
+      ASSERT_EQ(row[V + c], 0.0);
+      ASSERT_EQ(pred[V + c], -1);
+      for (int w = 0; w < N; ++w) {
+        ASSERT_EQ(pred[w], cpred[w]) << c << " " << w;
+        if (w == V + c) continue;
+        const int p = pred[w];
+        if (!std::isfinite(row[w])) {
+          ASSERT_EQ(p, -1) << c << " " << w;
+          continue;
+        }
+        ASSERT_TRUE(p == V + c || (p >= 0 && p < V && P.is_reflex(p))) << c << " " << w << " " << p;
+        ASSERT_EQ(row[w], row[p] + distance(point(p), point(w))) << c << " " << w;
+        ++reached;
+      }
+    }
+    EXPECT_GT(reached, 15 * V / 2);  // the random domains are connected: most nodes are reached
   }
 }
 
