@@ -37,7 +37,7 @@ static void BM_PreprocessStarGrid(benchmark::State& state) {
   for (auto _ : state) {
     mesh::Environment env{geometry::Domain(d)};
     paths::GeodesicOracle o(env, cities, threads);
-    benchmark::DoNotOptimize(o.city_distance(0, n - 1));
+    benchmark::DoNotOptimize(o.city_distance(0, o.city_count() - 1));  // n may exceed the corners
     state.counters["vertices"] = static_cast<double>(g) * g * 5 + 4;
     state.counters["cities"] = o.city_count();  // at most the (g + 1)^2 grid corners
     state.counters["edges"] = static_cast<double>(o.stats().edges);

@@ -234,7 +234,7 @@ class GeodesicOracle final : public Oracle {
   std::vector<Point> node_points_;              // coordinates of graph nodes (vertices, then cities)
   std::unique_ptr<VisibilityIndex> vis_index_;  // cones of reflex vertices and cities, per cell
   std::vector<int> adj_start_;
-  std::vector<int> adj_relay_end_;  // per node: end of its reflex targets in adj_to_ (sinks follow)
+  std::vector<int> adj_relay_end_;  // per node: end of its reflex targets in adj_ (sinks follow)
   // One record per edge (16 bytes), so a Dijkstra's scan of a row reads one stream: the target
   // and length, and (Compact) the edge's position in its target's in-list (build_in_lists).
   struct Edge {
