@@ -7,6 +7,6 @@ bash scripts/setup.sh
 bash scripts/build.sh
 mkdir -p out
 build/polymtsp info data/warehouse.txt
-build/polymtsp solve data/warehouse.txt --robots 3 --solver som-cc --seed 1 \
+build/polymtsp solve data/warehouse.txt --robots 3 --solver hgs --seed 1 \
   --out out/warehouse_plan.json --png out/warehouse_plan.png --svg out/warehouse_plan.svg
 echo "wrote out/warehouse_plan.json, out/warehouse_plan.png and out/warehouse_plan.svg"

@@ -49,14 +49,14 @@ add_test(NAME fuzz_replay_plan COMMAND replay_plan ${CMAKE_CURRENT_SOURCE_DIR}/f
 add_test(NAME cli_sense_components COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_sense_components.sh $<TARGET_FILE:polymtsp> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/two_rooms.txt)
 add_test(NAME cli_distances COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_distances.sh $<TARGET_FILE:polymtsp> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/square_simple.txt)
 # --progress reports both preprocessing stages to the end before the epochs.
-add_test(NAME cli_solve_progress COMMAND $<TARGET_FILE:polymtsp> solve ${PROJECT_SOURCE_DIR}/data/warehouse.txt --robots 2 --progress --quiet)
+add_test(NAME cli_solve_progress COMMAND $<TARGET_FILE:polymtsp> solve ${PROJECT_SOURCE_DIR}/data/warehouse.txt --robots 2 --solver som-cc --progress --quiet)
 set_tests_properties(cli_solve_progress PROPERTIES
   PASS_REGULAR_EXPRESSION "preprocessing: reading the map 100 %[^\n]*\npreprocessing: free space and convex cells 100 %[^\n]*\npreprocessing: depot 100 %[^\n]*\npreprocessing: memory estimate 100 %[^\n]*\npreprocessing: visibility graph +0 %.*preprocessing: visibility graph 100 %[^\n]*\npreprocessing: graph index 100 %[^\n]*\npreprocessing: field memory 100 %[^\n]*\npreprocessing: distance fields +[0-9]+ %.*preprocessing: distance fields 100 %[^\n]*\npreprocessing: connectivity and move bounds 100 % [(]1/1, [0-9.]+ s, [0-9.]+ s CPU, peak RSS [0-9]+ MB[)]\nepoch   1")
 # --depot center on a Euclidean instance (issue 11 item 7, was a SIGSEGV): the cities' centroid
 # becomes an extra depot, so all 4 cities are visited (n=4); from the command line and a suite.
 add_test(NAME cli_solve_euclidean_center_depot COMMAND $<TARGET_FILE:polymtsp> solve
          ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/tiny_instance.txt --robots 2 --depot center)
-set_tests_properties(cli_solve_euclidean_center_depot PROPERTIES PASS_REGULAR_EXPRESSION "^tiny som-cc k=2 n=4 seed=1: L = ")
+set_tests_properties(cli_solve_euclidean_center_depot PROPERTIES PASS_REGULAR_EXPRESSION "^tiny hgs k=2 n=4 seed=1: L = ")
 add_test(NAME cli_bench_euclidean_center_depot COMMAND bash -c
          "rm -rf \"$0\" && \"$1\" bench \"$2\" --out \"$0\" --jobs 1 && grep -c '\"valid\":true' \"$0\"/runs.jsonl"
          ${CMAKE_CURRENT_BINARY_DIR}/euclidean_center_runs $<TARGET_FILE:polymtsp> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/suite_euclidean_center.json)

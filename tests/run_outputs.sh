@@ -46,7 +46,7 @@ rm -f ./*
 CASE="stdout"
 solve --out - > plan.json 2> err.txt || bad "$CASE: exit $?"
 "$BIN" render "$MAP" --plan plan.json --svg pic.svg || bad "$CASE: standard output is not a plan"
-"$BIN" solve "$MAP" -k 2 --out - > plan2.json 2> err.txt || bad "$CASE: exit $?"
+"$BIN" solve "$MAP" -k 2 --solver som-cc --out - > plan2.json 2> err.txt || bad "$CASE: exit $?"
 grep -q "^three_cities som-cc k=2" err.txt || bad "$CASE: the summary did not go to stderr"
 "$BIN" render "$MAP" --plan plan.json --png - > pic.png || bad "$CASE: render --png - exit $?"
 [[ $(head -c 4 pic.png | od -An -c | tr -d ' ') == '211PNG' ]] || bad "$CASE: render --png - did not write a PNG"
@@ -67,7 +67,7 @@ rm -f ./*
 
 if [[ -c /dev/full ]]; then
   CASE="full device"
-  msg=$(solve --out plan.json --png plan.png --svg /dev/full --frames frames 2>&1); rc=$?
+  msg=$(solve --solver som-cc --out plan.json --png plan.png --svg /dev/full --frames frames 2>&1); rc=$?
   [[ $rc -eq 2 && "$msg" == "polymtsp: error: --svg /dev/full: cannot write (No space left on device)" ]] || bad "$CASE: $rc '$msg'"
   [[ -c /dev/full ]] || bad "$CASE: /dev/full is no longer a device"
   only  # no plan.json, plan.png, frames or temporaries
@@ -81,13 +81,13 @@ else
 fi
 
 CASE="frames"
-solve --frames frames --epochs 3 || bad "$CASE: exit $?"
+solve --solver som-cc --frames frames --epochs 3 || bad "$CASE: exit $?"
 [[ $(ls frames) == $'epoch_001.png\nepoch_002.png\nepoch_003.png\nframes.json' ]] || bad "$CASE: frames holds '$(ls -A frames)'"
 touch frames/keep.txt
-solve --frames frames --epochs 2 || bad "$CASE (existing folder): exit $?"
+solve --solver som-cc --frames frames --epochs 2 || bad "$CASE (existing folder): exit $?"
 [[ $(ls -A frames) == $'epoch_001.png\nepoch_002.png\nepoch_003.png\nframes.json\nkeep.txt' ]] || bad "$CASE (existing folder): frames holds '$(ls -A frames)'"
 [[ $(grep -o '"epoch":' frames/frames.json | wc -l) == 2 ]] || bad "$CASE (existing folder): frames.json is not the 2 epochs of the new run"
-msg=$(solve --frames new_frames --out plan.json --svg nodir/x.svg 2>&1); rc=$?
+msg=$(solve --solver som-cc --frames new_frames --out plan.json --svg nodir/x.svg 2>&1); rc=$?
 [[ $rc -eq 2 && "$msg" == "polymtsp: error: --svg nodir/x.svg: directory nodir does not exist" ]] || bad "$CASE (bad --svg): $rc '$msg'"
 only frames
 rm -rf ./*

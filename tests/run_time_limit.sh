@@ -16,7 +16,7 @@ with open(sys.argv[1], "w") as f:
         f.write(f"{i} {r.uniform(0, 10000):.3f} {r.uniform(0, 10000):.3f}\n")
 PY
 start=$(date +%s.%N)
-"$bin" solve "$dir/e100k.txt" --robots 3 --time-limit 2 --out "$dir/plan.json" --quiet
+"$bin" solve "$dir/e100k.txt" --robots 3 --solver som-cc --time-limit 2 --out "$dir/plan.json" --quiet
 end=$(date +%s.%N)
 elapsed=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.2f", b - a }')
 echo "elapsed ${elapsed} s"

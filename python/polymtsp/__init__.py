@@ -3,7 +3,7 @@ route is as short as possible (min-max multi-robot TSP; Faigl's SOM, GENIUS and 
 
     import polymtsp
     problem = polymtsp.Problem.from_file("data/warehouse.txt", robot_radius=0.3)
-    plan = polymtsp.plan(problem, robots=3, solver="som-cc", seed=1)
+    plan = polymtsp.plan(problem, robots=3, solver="hgs", seed=1)
     plan.max_length, [t.cities for t in plan.tours], plan.tours[0].path  # (N, 2) numpy array
 
 Lengths are world units (map units x scale), coordinates map units, as in plan.json. Bad input

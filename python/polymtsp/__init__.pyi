@@ -113,7 +113,7 @@ def plan(
     problem: Problem,
     robots: int = 0,
     *,
-    solver: str = "som-cc",
+    solver: str = "hgs",
     seed: int = 1,
     time_limit: Optional[float] = None,
     params: Optional[dict[str, Any]] = None,

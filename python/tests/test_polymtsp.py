@@ -124,7 +124,7 @@ def test_solvers_list_parameters():
     s = {x["name"]: x for x in polymtsp.solvers()}
     assert {"som-cc", "som-nm", "genius-fast", "genius-quality"} <= set(s)
     assert "epochs" in [p["key"] for p in s["som-cc"]["params"]]
-    p = polymtsp.plan(polymtsp.Problem.from_points(GOALS), 2, params={"epochs": 5})
+    p = polymtsp.plan(polymtsp.Problem.from_points(GOALS), 2, solver="som-cc", params={"epochs": 5})
     assert p.params["epochs"] == 5 and p.iterations <= 5
 
 
@@ -135,7 +135,7 @@ def test_solvers_list_parameters():
         (lambda pr: polymtsp.plan(pr, 9), "robots 9 exceeds the number of cities (8)"),
         (lambda pr: polymtsp.plan(pr, 2, time_limit=-1.0), "time_limit must be a positive number of seconds, got -1"),
         (lambda pr: polymtsp.plan(pr, 2, solver="nope"), "unknown solver 'nope'"),
-        (lambda pr: polymtsp.plan(pr, 2, params={"p": 3}), "parameter 'p' does not apply to solver som-cc"),
+        (lambda pr: polymtsp.plan(pr, 2, params={"p": 3}), "parameter 'p' does not apply to solver hgs"),
         (lambda pr: polymtsp.plan(pr, 2, params=[1]), "params must be a dict of solver parameters"),
     ],
 )

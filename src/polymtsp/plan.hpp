@@ -4,7 +4,7 @@
 //
 //   polymtsp::PlanRequest req;
 //   req.robots = 3;
-//   req.solver = "som-cc";          // a name from polymtsp::solvers::registry()
+//   req.solver = "hgs";             // a name from polymtsp::solvers::registry() (hgs is the default)
 //   polymtsp::Plan p = polymtsp::plan(problem, req);
 //   p.max_length, p.tours[i].cities / .length / .path
 //
@@ -36,8 +36,9 @@ struct PlanRequest {
   /// stands for that size.
   int robots = 1;
   /// A registry name (solvers::solver_names()). The default solver of the library, the CLI's
-  /// `solve` and the Python module (one home): the paper's SOM-cc.
-  std::string solver = "som-cc";
+  /// `solve` and the Python module (one home): hgs, the hybrid genetic search, since it met issue
+  /// 15's targets (docs/RESULTS.md); the paper's SOM-cc is `som-cc`.
+  std::string solver = "hgs";
   uint64_t seed = 1;                                 ///< same problem, request and seed: same plan (without a time limit)
   std::optional<double> time_limit;                  ///< seconds on the run's clock (> 0, finite); none: the solver's own rule
   nlohmann::json params = nlohmann::json::object();  ///< solver parameters by key (solvers::ParamSpec), others default

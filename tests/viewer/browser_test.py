@@ -305,7 +305,7 @@ def main():
         wh = os.path.join(SOURCE, "data", "warehouse.txt")
         plan_path, page = os.path.join(tmp, "plan.json"), os.path.join(tmp, "plan.html")
         fdir = os.path.join(tmp, "frames")
-        run(CLI, "solve", wh, "--robots", "3", "--seed", "1", "--quiet", "--out", plan_path, "--frames", fdir,
+        run(CLI, "solve", wh, "--robots", "3", "--solver", "som-cc", "--seed", "1", "--quiet", "--out", plan_path, "--frames", fdir,
             "--width", "200")
         run(CLI, "view", plan_path, "--map", wh, "--out", page)
         plan = json.load(open(plan_path))
