@@ -256,8 +256,16 @@ TEST(HgsLocalSearch, LocalDescentRepairsAKickAndLeavesAnOptimumAlone) {
   LocalSearch ls(ins, prm);
   const StopCondition stop;
   ASSERT_TRUE(ls.run(best, rng, stop));
+  // Stamp goals without changing the plan (a route rewritten, then restored): the work list is
+  // not empty, and the descent finds nothing to improve at a local optimum.
   Routes same = best;
   ls.mark_seen(same);
+  std::vector<int> reversed = same.route(0);
+  std::reverse(reversed.begin() + 1, reversed.end() - 1);
+  same.set_route(0, reversed);
+  same.set_route(0, best.route(0));
+  same.finish();
+  ASSERT_FALSE(same.touch_log().empty());
   ASSERT_TRUE(ls.descend_locally(same, stop));
   EXPECT_EQ(same.all(), best.all());
   for (int trial = 0; trial < 30; ++trial) {
@@ -276,7 +284,6 @@ TEST(HgsLocalSearch, LocalDescentRepairsAKickAndLeavesAnOptimumAlone) {
     EXPECT_TRUE(s.max_cost() < kicked_max - ins.eps() ||
                 (s.max_cost() <= kicked_max + ins.eps() && s.total_cost() < kicked_total - ins.eps()))
         << "trial " << trial;
-    EXPECT_TRUE(s.touch_log().empty());
     std::vector<int> seen;
     for (int q = 0; q < s.count(); ++q) {
       seen.insert(seen.end(), s.route(q).begin(), s.route(q).end());
@@ -350,9 +357,25 @@ TEST(HgsSolver, KicksAreDeterministicPerSeedAndIterations) {
   prm.kick_rate = 0.3;
   const SolveResult a = run_hgs(o, 150, nullptr, 3, 2, prm), b = run_hgs(o, 150, nullptr, 3, 2, prm);
   EXPECT_EQ(a.tours, b.tours);
-  prm.kick_rate = 0;
-  const SolveResult c = run_hgs(o, 150, nullptr, 3, 2, prm);
-  EXPECT_NE(a.tours, c.tours) << "the kicks change the search";
+  // One educated individual and no offspring: with kicks the result is that individual kicked,
+  // which must be strictly better than the individual alone (the kicks are accepted and work).
+  HgsParams one;
+  one.iterations = 0;
+  one.initial = 1;
+  one.seed_solver = "none";
+  one.kick_rate = 0;
+  const SolveResult plain = run_hgs(o, 150, nullptr, 3, 2, one);
+  one.kick_rate = 1;
+  const SolveResult kicked = run_hgs(o, 150, nullptr, 3, 2, one);
+  const std::vector<RobotSpec> uniform(3);
+  double total_plain = 0, total_kicked = 0;
+  for (int r = 0; r < 3; ++r) {
+    total_plain += route_time(o, 1.0, uniform[static_cast<size_t>(r)], plain.tours[static_cast<size_t>(r)]);
+    total_kicked += route_time(o, 1.0, uniform[static_cast<size_t>(r)], kicked.tours[static_cast<size_t>(r)]);
+  }
+  const double a_max = longest_time(o, uniform, kicked), b_max = longest_time(o, uniform, plain);
+  EXPECT_TRUE(a_max < b_max - 1e-9 || (a_max <= b_max + 1e-9 && total_kicked < total_plain - 1e-9))
+      << "kicked " << a_max << " / " << total_kicked << ", plain " << b_max << " / " << total_plain;
 }
 
 TEST(HgsSolver, HonoursATimeLimitAt3000Goals) {

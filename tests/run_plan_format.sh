@@ -26,8 +26,9 @@ plan() {
   cmp -s "$tmp/again.csv" "$tmp/$name.csv" || bad "$name: export's CSV differs from solve's"
   rm -f "$tmp/again.csv"
 }
-plan wh_somcc_k1 "$WH" -k 1
-plan wh_somcc_k3 "$WH" -k 3
+plan wh_somcc_k1 "$WH" -k 1 --solver som-cc
+plan wh_somcc_k3 "$WH" -k 3 --solver som-cc
+plan wh_hgs_k3 "$WH" -k 3 --iterations 100
 plan wh_somnm_k2 "$WH" -k 2 --solver som-nm
 plan wh_genius_k41 "$WH" -k 41 --solver genius-fast
 plan wh_hybrid_k2_radius "$WH" -k 2 --solver som-cc+genius --robot-radius 0.2
@@ -37,9 +38,9 @@ plan tiny_k1 "$TINY" -k 1
 plan tiny_k3_genius "$TINY" -k 3 --solver genius-quality
 plan tiny_center_k2 "$TINY" -k 2 --depot center
 # solve --waypoints .yaml / .geojson directly equals export's.
-"$BIN" solve "$WH" -k 3 --no-time -q --waypoints "$tmp/direct.yaml" || bad "solve --waypoints .yaml exit $?"
+"$BIN" solve "$WH" -k 3 --solver som-cc --no-time -q --waypoints "$tmp/direct.yaml" || bad "solve --waypoints .yaml exit $?"
 cmp -s "$tmp/direct.yaml" "$tmp/wh_somcc_k3.yaml" || bad "solve's nav2 YAML differs from export's"
-"$BIN" solve "$WH" -k 3 --no-time -q --waypoints "$tmp/direct.GeoJSON" || bad "solve --waypoints .GeoJSON exit $?"
+"$BIN" solve "$WH" -k 3 --solver som-cc --no-time -q --waypoints "$tmp/direct.GeoJSON" || bad "solve --waypoints .GeoJSON exit $?"
 cmp -s "$tmp/direct.GeoJSON" "$tmp/wh_somcc_k3.geojson" || bad "solve's GeoJSON differs from export's"
 rm -f "$tmp/direct.yaml" "$tmp/direct.GeoJSON"
 

@@ -34,8 +34,9 @@ def cli(*args, **kw):
 
 def test_same_plan_as_cli(tmp_path):
     out = tmp_path / "plan.json"
-    cli("solve", WAREHOUSE, "--robots", "3", "--seed", "7", "--no-time", "--quiet", "--out", str(out))
-    p = polymtsp.plan(polymtsp.Problem.from_file(WAREHOUSE), robots=3, seed=7)
+    # The default solver (hgs) with a short deterministic budget: the same parameters both ways.
+    cli("solve", WAREHOUSE, "--robots", "3", "--seed", "7", "--iterations", "100", "--no-time", "--quiet", "--out", str(out))
+    p = polymtsp.plan(polymtsp.Problem.from_file(WAREHOUSE), robots=3, seed=7, params={"iterations": 100})
     assert p.to_json() == out.read_text()
     doc = json.loads(out.read_text())
     assert [t.cities for t in p.tours] == [t["cities"] for t in doc["tours"]]

@@ -81,8 +81,8 @@ void Genetic::consider(const Individual& ind) {
 
 // A double bridge inside one route (Martin, Otto & Felten 1991): two consecutive segments of
 // 1..kick_length goals each, the first starting at a goal drawn uniformly, trade places
-// (A B C D -> A C B D); orientation is kept, so it is no 2-opt or or-opt move the local search
-// undoes at once. A route too short for it is left as it is.
+// (A B C D -> A C B D); orientation is kept, so with segments longer than 3 goals it is no 2-opt
+// or or-opt move the local search undoes at once. A route too short for it is left as it is.
 void Genetic::double_bridge(Routes& s) {
   const int g = std::uniform_int_distribution<int>(1, ins_.goals())(rng_);
   const int r = s.route_of(g), p = s.pos_of(g), rest = s.size(r) - p;

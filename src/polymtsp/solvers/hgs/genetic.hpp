@@ -4,8 +4,8 @@
 // nearest-neighbour tours), then
 // per iteration two parents by tournament, order crossover, Split, local search (education),
 // insertion and survivor selection; a restart (new population, best kept) after `restart_after`
-// iterations without a better best solution. After each offspring, `kicks` steps of iterated
-// local search on the best individual.
+// iterations without a better best solution. After each educated individual, ceil(kick_rate x n)
+// steps of iterated local search on the best individual.
 #include <optional>
 #include <random>
 

@@ -73,7 +73,9 @@ bool LocalSearch::into_empty_route(Routes& s, int u) {
 // changed since u's last full scan (Vidal 2022 §3.4); a local pass also when neither u's nor v's
 // neighbourhood changed since u's last scan (Bentley's don't-look bits at goal level), which
 // ignores that a move's acceptance depends on the route costs: the full pass after local passes
-// converge restores the guarantee that no granular move improves the result.
+// converge rescans every pair whose routes changed (the route-level rule; like it, it does not
+// rescan a pair whose acceptance changed only through a third route's cost, nor, in local passes,
+// the goals inside a reversed segment, whose unordered neighbours are unchanged).
 bool LocalSearch::scan_pair(const Routes& s, int u, int v, bool local, long full_last, long local_last) const {
   if (local) return local_last < 0 || s.touched(u) > local_last || s.touched(v) > local_last;
   return full_last < 0 || s.changed(s.route_of(u)) > full_last || s.changed(s.route_of(v)) > full_last;
