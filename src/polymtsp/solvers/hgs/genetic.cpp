@@ -120,10 +120,7 @@ void Genetic::kick_best() {
       stopped_ = true;
       break;
     }
-    const double eps = ins_.eps();
-    const bool lower = trial.max_cost() < s.max_cost() - eps ||
-                       (trial.max_cost() <= s.max_cost() + eps && trial.total_cost() < s.total_cost() - eps);
-    if (lower) {
+    if (lower_costs(trial.max_cost(), trial.total_cost(), s.max_cost(), s.total_cost(), ins_.eps())) {
       s = std::move(trial);
       improved = true;
     }

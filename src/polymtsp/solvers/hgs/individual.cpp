@@ -21,10 +21,14 @@ Individual Individual::from(const Routes& s) {
   return ind;
 }
 
+bool lower_costs(double max_a, double total_a, double max_b, double total_b, double eps) {
+  if (max_a < max_b - eps) return true;
+  if (max_a > max_b + eps) return false;
+  return total_a < total_b - eps;
+}
+
 bool better(const Individual& a, const Individual& b, double eps) {
-  if (a.max_cost < b.max_cost - eps) return true;
-  if (a.max_cost > b.max_cost + eps) return false;
-  return a.total_cost < b.total_cost - eps;
+  return lower_costs(a.max_cost, a.total_cost, b.max_cost, b.total_cost, eps);
 }
 
 double broken_pairs(const Individual& a, const Individual& b) {

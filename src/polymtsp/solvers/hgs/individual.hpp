@@ -20,7 +20,10 @@ struct Individual {
   static Individual from(const Routes& s);
 };
 
-/// Lexicographic: a has the smaller longest route cost, or the same (within eps) and a smaller total.
+/// Lexicographic: (max_a, total_a) ranks before (max_b, total_b): a smaller longest route cost, or
+/// the same (within eps) and a smaller total.
+bool lower_costs(double max_a, double total_a, double max_b, double total_b, double eps);
+/// lower_costs of a's and b's costs.
 bool better(const Individual& a, const Individual& b, double eps);
 
 /// Broken-pairs distance (Prins 2009; Vidal 2012 §4.2): the fraction of goals whose successor in
