@@ -61,12 +61,17 @@ std::optional<grid::GridMap> picture_grid(const std::string& path, const io::Map
 }
 
 namespace {
-// User + system CPU seconds of the process so far (every thread).
-double process_cpu_seconds() {
+struct ProcessUsage {
+  double cpu_seconds;  // user + system CPU seconds so far, every thread
+  double peak_rss_mb;  // peak resident memory so far
+};
+
+// One getrusage call for both figures of a stage's last line.
+ProcessUsage process_usage() {
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   auto secs = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
-  return secs(ru.ru_utime) + secs(ru.ru_stime);
+  return {secs(ru.ru_utime) + secs(ru.ru_stime), static_cast<double>(ru.ru_maxrss) / 1024.0};
 }
 }  // namespace
 
@@ -79,7 +84,7 @@ paths::ProgressFn preprocess_progress(bool verbose) {
   struct State {
     std::chrono::steady_clock::time_point t0;
     double cpu0 = 0;  // process CPU seconds (all threads) at the stage's start
-    int stage = -1;  // stage of the last call
+    int stage = -1;   // stage of the last call
     bool shown = false;
     int decile = -1;  // last 10 % step printed (non-terminal)
   };
@@ -89,7 +94,7 @@ paths::ProgressFn preprocess_progress(bool verbose) {
     if (static_cast<int>(stage) != st->stage) {  // a new stage starts its own clock
       st->stage = static_cast<int>(stage);
       st->t0 = now;
-      st->cpu0 = process_cpu_seconds();
+      st->cpu0 = process_usage().cpu_seconds;
       st->shown = false;
       st->decile = -1;
     }
@@ -98,21 +103,21 @@ paths::ProgressFn preprocess_progress(bool verbose) {
     const int pct = total > 0 ? static_cast<int>(100LL * done / total) : 100;
     // A stage's last line also gives its CPU seconds (all threads) and the process's peak
     // resident memory so far.
-    std::string peak;
-    if (done == total) {
-      rusage ru{};
-      getrusage(RUSAGE_SELF, &ru);
-      peak = fmt::format(", {:.1f} s CPU, peak RSS {:.0f} MB", process_cpu_seconds() - st->cpu0,
-                         static_cast<double>(ru.ru_maxrss) / 1024.0);
-    }
+    auto line = [&] {
+      std::string peak;
+      if (done == total) {
+        const ProcessUsage u = process_usage();
+        peak = fmt::format(", {:.1f} s CPU, peak RSS {:.0f} MB", u.cpu_seconds - st->cpu0, u.peak_rss_mb);
+      }
+      return fmt::format("preprocessing: {} {:3d} % ({}/{}, {:.1f} s{})", name, pct, done, total, secs, peak);
+    };
     if (tty) {
       if (!st->shown && secs < 1.0) return;
       st->shown = true;
-      fmt::print(stderr, "\rpreprocessing: {} {:3d} % ({}/{}, {:.1f} s{})", name, pct, done, total, secs, peak);
-      if (done == total) fmt::print(stderr, "\n");
+      fmt::print(stderr, "\r{}{}", line(), done == total ? "\n" : "");
     } else if (verbose && pct / 10 != st->decile && (total > 1 || done == total)) {  // one-step stages: their end
       st->decile = pct / 10;
-      fmt::print(stderr, "preprocessing: {} {:3d} % ({}/{}, {:.1f} s{})\n", name, pct, done, total, secs, peak);
+      fmt::print(stderr, "{}\n", line());
     }
   };
 }

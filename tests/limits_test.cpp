@@ -11,6 +11,9 @@
 #include "polymtsp/problem/problem.hpp"
 #include "polymtsp/problem/solution.hpp"
 #include "polymtsp/solvers/genius/genius.hpp"
+#include "polymtsp/solvers/hgs/hgs_solver.hpp"
+#include "polymtsp/solvers/hgs/instance.hpp"
+#include "polymtsp/solvers/polish/polish.hpp"
 #include "polymtsp/solvers/som/som.hpp"
 #include "support/random_domain.hpp"
 
@@ -161,6 +164,37 @@ TEST(GeniusTimeLimit, RefusesAMatrixAboveTheMemoryLimit) {
                  "problem too large for GENIUS: its distance matrix and neighbour lists need about 11 MB (1001 cities x 1001 "
                  "x 12 bytes), above the limit of 5 MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)");
   }
+}
+
+// Issue 15 item 4: HGS's float matrix (and the SOM polish, which builds the same matrix) is
+// refused up front with its figure, before any distance is computed. 1001 cities + the open-end
+// id = 1002 rows of 1002 floats: 3.83 MB against a limit of 2 MB.
+TEST(HgsMemory, RefusesAMatrixAboveTheMemoryLimit) {
+  const paths::EuclideanOracle o(random_points(1001, 10));
+  EXPECT_NEAR(solvers::hgs::Instance::memory_mb(1002), 1002.0 * 1002 * 4 / (1024 * 1024), 1e-9);
+  ScopedMemoryLimit limit("2");
+  const solvers::StopCondition stop;
+  const solvers::Observer none;
+  const solvers::SolverContext ctx{o, 1.0, 100.0, 3, 1, stop, none};
+  try {
+    (void)solvers::hgs::solve(ctx, solvers::hgs::HgsParams{});
+    FAIL() << "expected a refusal";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "problem too large for HGS: its distance matrix needs about 4 MB (1002 cities x 1002 x 4 bytes), above the "
+                 "limit of 2 MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)");
+  }
+  std::vector<std::vector<int>> tours = solvers::sweep_tours(o, 3);
+  const std::vector<std::vector<int>> before = tours;
+  try {
+    (void)solvers::polish::polish(o, 1.0, 1000, solvers::uniform_fleet(3), 1, stop, tours);
+    FAIL() << "expected a refusal";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "problem too large for the polish (parameter polish): its distance matrix needs about 4 MB (1002 cities x "
+                 "1002 x 4 bytes), above the limit of 2 MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)");
+  }
+  EXPECT_EQ(tours, before);  // refused before touching the plan
 }
 
 // The fallback sweep: a partition into k non-empty tours, deterministic.
