@@ -75,8 +75,15 @@ for i in 1 2 3 4; do
 done
 wait_lines "$D/runs-2-of-4.jsonl" 1
 kill -STOP "${pids[2]}"
-# Frozen before its last run (it had 8 to go), or this machine is too slow for the test.
-state=$(awk '{print $3}' "/proc/${pids[2]}/stat" 2>/dev/null)
+# Frozen before its last run (it had 8 to go), or this machine is too slow for the test. SIGSTOP is
+# delivered asynchronously: /proc may still say 'R' for a moment after kill returns (CI saw this),
+# so wait up to 5 s for 'T'; a shard that already ended shows 'Z' or no /proc entry instead.
+state=
+for _ in $(seq 100); do
+  state=$(awk '{print $3}' "/proc/${pids[2]}/stat" 2>/dev/null)
+  [ "$state" = T ] || [ "$state" = Z ] || [ -z "$state" ] && break
+  sleep 0.05
+done
 [ "$state" = T ] || fail "shard 2/4 ended before it could be frozen (state '$state')"
 Dre=$(printf '%s' "$D" | sed 's/[][\.*^$+?(){}|]/\\&/g')
 expect_refusal "polymtsp: error: $Dre/runs-2-of-4\.jsonl: another bench process is writing shard 2/4 into this folder; wait for it to end, then use --resume" \
