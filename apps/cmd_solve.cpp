@@ -194,6 +194,8 @@ int cmd_solve(SolveOptions& so) {
   pb.labels = so.labels;
   if (outs.enabled(svg_id) || outs.enabled(png_id) || outs.enabled(frames_id)) pb.grid = picture_grid(so.path, file, so.co);
   problem::ProblemOptions po = so.co.to_problem();
+  // Large maps then keep only the fields the solver reads.
+  po.node_queries = [&rq](int goals) { return solvers::any_node_queries({{rq.solver, rq.params}}, goals); };
   po.fleet = std::move(fleet);
   po.progress = progress;
   const problem::Problem pr = io::problem_from_file(std::move(file), po, so.co.cities);

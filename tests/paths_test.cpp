@@ -285,6 +285,43 @@ TEST(Geodesic, FieldPredecessorsReproduceEveryValueExactly) {
   }
 }
 
+// Issue 16 item 3: the Paths layout (no vertex values, for solvers without node queries) answers
+// every query bit for bit as the Exact layout: city distances and paths from the same doubles and
+// predecessors, vertex values re-summed along the chain, so point and node queries and moves too.
+TEST(Geodesic, PathsLayoutAnswersEveryQueryAsExact) {
+  for (uint64_t seed = 70; seed <= 74; ++seed) {
+    SCOPED_TRACE(seed);
+    const mesh::Environment env(polymtsp::testing::random_domain(seed, 3 + seed % 3));
+    const auto cities = random_free_points(env.domain(), 16, seed);
+    const GeodesicOracle ex(env, cities, 2, {}, paths::FieldLayout::Exact);
+    const GeodesicOracle pa(env, cities, 1, {}, paths::FieldLayout::Paths);
+    ASSERT_EQ(pa.layout(), paths::FieldLayout::Paths);
+    const int V = env.partition().vertex_count();
+    for (int i = 0; i < 16; ++i) {
+      for (int j = 0; j < 16; ++j) {
+        ASSERT_EQ(ex.city_distance(i, j), pa.city_distance(i, j));
+        const auto a = ex.city_path(i, j), b = pa.city_path(i, j);
+        ASSERT_EQ(a.size(), b.size());
+        for (size_t k = 0; k < a.size(); ++k) ASSERT_TRUE(same_coordinates(a[k], b[k]));
+      }
+      // Vertex values (city values: city_distance above, which reads the smaller index's field).
+      for (int w = 0; w < V; ++w) ASSERT_EQ(pa.field(i, w), ex.field(i, w)) << i << " " << w;
+    }
+    for (const Point& p : random_free_points(env.domain(), 60, seed + 700)) {
+      const auto v = ex.make_node(p);
+      for (int c = 0; c < 16; c += 3) {
+        ASSERT_EQ(pa.point_city_distance(p, c), ex.point_city_distance(p, c));
+        ASSERT_EQ(pa.node_city(v, c), ex.node_city(v, c));
+        for (double t : {1e-9, 0.3, 0.6}) {
+          const auto m = ex.move_toward_city(v, c, t), n = pa.move_toward_city(v, c, t);
+          ASSERT_TRUE(same_coordinates(m.p, n.p));
+          ASSERT_EQ(m.cell, n.cell);
+        }
+      }
+    }
+  }
+}
+
 // The layout switches where the exact fields pass 1 GiB, and the memory figure follows it.
 TEST(Geodesic, FieldLayoutAndBytes) {
   EXPECT_EQ(paths::field_layout(2108, 571), paths::FieldLayout::Exact);
@@ -292,4 +329,9 @@ TEST(Geodesic, FieldLayoutAndBytes) {
   EXPECT_EQ(paths::field_layout(50004, 5001), paths::FieldLayout::Compact);
   EXPECT_DOUBLE_EQ(paths::field_bytes(50004, 5001), 5001.0 * 50004 * 4 + 5001.0 * 5000 / 2 * 8 + 5001.0 * 55005 * 2);
   EXPECT_LT(paths::field_bytes(50004, 5001), 0.5 * 5001.0 * 55005 * 12);
+  // Without node queries: no vertex values above the bound, the same Exact fields below it.
+  EXPECT_EQ(paths::field_layout(50004, 5001, false), paths::FieldLayout::Paths);
+  EXPECT_DOUBLE_EQ(paths::field_bytes(50004, 5001, false), 5001.0 * 5000 / 2 * 8 + 5001.0 * 55005 * 2);
+  EXPECT_EQ(paths::field_layout(2108, 571, false), paths::FieldLayout::Exact);
+  EXPECT_DOUBLE_EQ(paths::field_bytes(2108, 571, false), 571.0 * (2108 + 571) * 12);
 }

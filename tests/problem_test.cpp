@@ -121,6 +121,25 @@ void expect_same_problem(const problem::Problem& a, const problem::Problem& b) {
 
 }  // namespace
 
+// ProblemOptions::node_queries is asked once, with the goal count (the depot is extra); maps
+// whose exact fields fit kExactFieldBytes keep the Exact layout whatever it answers.
+TEST(FromPolygon, AsksNodeQueriesWithTheGoalCount) {
+  for (const bool answer : {false, true}) {
+    std::vector<int> asked;
+    problem::ProblemOptions opt;
+    opt.node_queries = [&](int goals) {
+      asked.push_back(goals);
+      return answer;
+    };
+    const problem::Problem pr = problem::Problem::from_polygon(kBorder, kHoles, kCities, opt);
+    EXPECT_EQ(asked, std::vector<int>{12});
+    EXPECT_EQ(pr.goal_count(), 12);
+    const auto* geo = dynamic_cast<const paths::GeodesicOracle*>(&pr.oracle());
+    ASSERT_NE(geo, nullptr);
+    EXPECT_EQ(geo->layout(), paths::FieldLayout::Exact);
+  }
+}
+
 TEST(FromPolygon, TwoHolesTwelvePointsGiveExactDistancesAndAValidPlan) {
   const problem::Problem pr = problem::Problem::from_polygon(kBorder, kHoles, kCities);
   ASSERT_TRUE(pr.has_map());

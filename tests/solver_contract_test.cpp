@@ -57,7 +57,57 @@ Plan run(const Problem& pr, const std::string& solver, int k, uint64_t seed, std
 
 class SolverContract : public ::testing::TestWithParam<std::string> {};
 
+// Forwards every query to `inner` and counts the node queries (make_node, node_city,
+// move_toward_city, node_node): what SolverInfo::node_queries declares.
+class CountingOracle final : public paths::Oracle {
+ public:
+  explicit CountingOracle(const paths::Oracle& inner) : in_(inner) {}
+  int city_count() const override { return in_.city_count(); }
+  geometry::Point city(int i) const override { return in_.city(i); }
+  double city_distance(int i, int j) const override { return in_.city_distance(i, j); }
+  std::vector<geometry::Point> city_path(int i, int j) const override { return in_.city_path(i, j); }
+  paths::Node make_node(geometry::Point p) const override { return ++node_queries, in_.make_node(p); }
+  double node_city(const paths::Node& v, int c) const override { return ++node_queries, in_.node_city(v, c); }
+  paths::Node move_toward_city(const paths::Node& v, int c, double t) const override {
+    return ++node_queries, in_.move_toward_city(v, c, t);
+  }
+  double node_node(const paths::Node& a, const paths::Node& b) const override { return ++node_queries, in_.node_node(a, b); }
+  double segment_length(geometry::Point a, geometry::Point b) const override { return in_.segment_length(a, b); }
+  mutable long long node_queries = 0;
+
+ private:
+  const paths::Oracle& in_;
+};
+
 }  // namespace
+
+// SolverInfo::node_queries is what decides whether a large map keeps the fields node queries
+// read (ProblemOptions::node_queries, paths::FieldLayout::Paths): a run it declares free of them
+// must ask none, and one it declares asking them must ask them (else the flag wastes memory).
+// Default parameters, and hgs without its SOM seed too.
+TEST_P(SolverContract, AsksNodeQueriesExactlyWhenItSaysSo) {
+  const solvers::SolverInfo& info = solvers::find_solver(GetParam());
+  const Problem& pr = warehouse();
+  std::vector<nlohmann::json> cases{nlohmann::json::object()};
+  if (solvers::find_param(info, "seed_solver")) cases.push_back({{"seed_solver", "none"}});
+  for (const nlohmann::json& given : cases) {
+    SCOPED_TRACE(given.dump());
+    const solvers::ParamValues values = solvers::resolve_params(info, given);
+    const bool declared = info.node_queries && info.node_queries(values, pr.goal_count());
+    EXPECT_EQ(declared, solvers::any_node_queries({{info.name, given}}, pr.goal_count()));
+    const CountingOracle counting(pr.oracle());
+    const solvers::StopCondition stop;
+    const solvers::Observer none;
+    solvers::SolverContext ctx{counting, pr.scale(), pr.diagonal(), 3, 1, stop, none};
+    ctx.goals = pr.goal_count();
+    const solvers::SolveResult res = info.solve(ctx, values);
+    EXPECT_EQ(res.tours.size(), 3u);
+    if (declared)
+      EXPECT_GT(counting.node_queries, 0);
+    else
+      EXPECT_EQ(counting.node_queries, 0);
+  }
+}
 
 TEST_P(SolverContract, ValidPlanOnAMap) {
   const Plan p = run(warehouse(), GetParam(), 3, 1);

@@ -507,9 +507,10 @@ std::string time_to_target_section(const std::vector<Run>& runs, const fs::path&
 }
 
 // The problem a run line was solved on, rebuilt from its file with the line's robot radius and
-// depot rule (the preprocessing runs again).
+// depot rule (the preprocessing runs again). The pictures draw city paths only: no node queries.
 problem::Problem load_run_problem(const Run& run) {
   problem::ProblemOptions po;
+  po.node_queries = [](int) { return false; };
   po.robot_radius = run.j.value("robot_radius", 0.0);
   const std::string depot = run.j.value("depot_rule", "");
   if (!depot.empty()) problem::parse_depot(depot, po);

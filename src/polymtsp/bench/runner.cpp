@@ -25,6 +25,7 @@
 #include "polymtsp/problem/problem.hpp"
 #include "polymtsp/problem/solution.hpp"
 #include "polymtsp/sensing/sensor_placement.hpp"
+#include "polymtsp/solvers/registry.hpp"
 #include "polymtsp_build_commit.hpp"  // POLYMTSP_VERSION, generated at build time
 
 namespace polymtsp::bench {
@@ -53,9 +54,12 @@ struct Prepared {
 };
 
 // Loads a suite problem, sensing its cities where the suite asks (paper §6), without writing
-// anything: a bad problem is refused before the output folder is touched.
-Prepared load_or_sense(const ProblemSpec& p, const fs::path& dir, int threads) {
+// anything: a bad problem is refused before the output folder is touched. `runs`: the suite's
+// solvers on p, for ProblemOptions::node_queries.
+Prepared load_or_sense(const ProblemSpec& p, const fs::path& dir, int threads,
+                       const std::vector<std::pair<std::string, nlohmann::json>>& runs) {
   problem::ProblemOptions po;
+  po.node_queries = [&runs](int goals) { return solvers::any_node_queries(runs, goals); };
   po.robot_radius = p.robot_radius;  // resolved by the suite reader (the file's ROBOT_RADIUS when left out)
   po.threads = threads;
   po.fleet = p.fleet;  // its points are checked against the free space here, before the folder is touched
@@ -105,7 +109,7 @@ Prepared load_or_sense(const ProblemSpec& p, const fs::path& dir, int threads) {
 // A problem ready to run, refused with its name when it does not load or when one of its k
 // exceeds its cities (every run would only record that error).
 Prepared prepare_problem(const Suite& s, const ProblemSpec& p, const fs::path& dir, int threads) {
-  Prepared out = load_or_sense(p, dir, threads);
+  Prepared out = load_or_sense(p, dir, threads, problem_solvers(s, p));
   try {
     if (p.fleet) {
       problem::check_fleet_fits(*out.problem);  // k is the fleet's size

@@ -91,6 +91,16 @@ const std::vector<int>& cell_ks(const Suite& s, const ProblemSpec& p, const Solv
   return problem_ks(s, p);
 }
 int cell_trials(const Suite& s, const SolverSpec& v) { return v.trials.value_or(s.trials); }
+}  // namespace
+
+std::vector<std::pair<std::string, nlohmann::json>> problem_solvers(const Suite& s, const ProblemSpec& p) {
+  std::vector<std::pair<std::string, nlohmann::json>> out;
+  for (const SolverSpec& v : s.solvers)
+    if (!cell_ks(s, p, v).empty()) out.emplace_back(v.solver, v.params);
+  return out;
+}
+
+namespace {
 
 std::vector<int> k_list(const nlohmann::json& j, const std::string& where) {
   std::vector<int> out;

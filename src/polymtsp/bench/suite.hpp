@@ -91,6 +91,8 @@ std::map<std::string, std::string> cell_fingerprints(const Suite& s);
 
 /// The k values of problem p: its own list, else the suite's.
 const std::vector<int>& problem_ks(const Suite& s, const ProblemSpec& p);
+/// The suite's solvers that have runs on problem p: registry name and parameters (SolverSpec).
+std::vector<std::pair<std::string, nlohmann::json>> problem_solvers(const Suite& s, const ProblemSpec& p);
 
 /// All runs of the suite in a fixed order; seeds derived from base_seed and the run's names.
 std::vector<RunSpec> enumerate_runs(const Suite& s);

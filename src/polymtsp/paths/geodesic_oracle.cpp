@@ -136,14 +136,17 @@ double exact_field_bytes(int vertices, int cities) {
 }
 }  // namespace
 
-FieldLayout field_layout(int vertices, int cities) {
-  return exact_field_bytes(vertices, cities) > kExactFieldBytes ? FieldLayout::Compact : FieldLayout::Exact;
+FieldLayout field_layout(int vertices, int cities, bool node_queries) {
+  if (exact_field_bytes(vertices, cities) <= kExactFieldBytes) return FieldLayout::Exact;
+  return node_queries ? FieldLayout::Compact : FieldLayout::Paths;
 }
 
-double field_bytes(int vertices, int cities) {
-  if (field_layout(vertices, cities) == FieldLayout::Exact) return exact_field_bytes(vertices, cities);
+double field_bytes(int vertices, int cities, bool node_queries) {
+  const FieldLayout layout = field_layout(vertices, cities, node_queries);
+  if (layout == FieldLayout::Exact) return exact_field_bytes(vertices, cities);
   const double n = cities, v = vertices;
-  return n * v * sizeof(float) + n * (n - 1) / 2 * sizeof(double) + n * (v + n) * sizeof(uint16_t);
+  const double paths = n * (n - 1) / 2 * sizeof(double) + n * (v + n) * sizeof(uint16_t);
+  return layout == FieldLayout::Compact ? paths + n * v * sizeof(float) : paths;
 }
 
 double GraphEstimate::megabytes() const {
@@ -404,8 +407,10 @@ void GeodesicOracle::build_in_lists() {
 }
 
 void GeodesicOracle::store_compact(int c, const double* dist, const uint16_t* code) {
-  float* row = &vdist_[static_cast<size_t>(c) * V_];
-  for (int w = 0; w < V_; ++w) row[w] = static_cast<float>(dist[w]);
+  if (layout_ == FieldLayout::Compact) {
+    float* row = &vdist_[static_cast<size_t>(c) * V_];
+    for (int w = 0; w < V_; ++w) row[w] = static_cast<float>(dist[w]);
+  }
   // Field c holds the pairs (c, d > c), the ones city_distance reads (the smaller index's field).
   double* tri = city_tri_.data() + static_cast<size_t>(c) * (2 * static_cast<size_t>(n_) - c - 1) / 2;
   for (int d = c + 1; d < n_; ++d) tri[d - c - 1] = dist[V_ + d];
@@ -414,18 +419,17 @@ void GeodesicOracle::store_compact(int c, const double* dist, const uint16_t* co
 
 void GeodesicOracle::allocate_fields(FieldLayout layout) {
   layout_ = layout;
-  if (layout_ == FieldLayout::Compact) {
+  if (layout_ != FieldLayout::Exact) {
     int max_in = 0;
     std::vector<int> in_degree(N_, 0);
     for (int u = 0; u < V_; ++u)
       for (int k = adj_start_[u]; k < adj_start_[u + 1]; ++k) max_in = std::max(max_in, ++in_degree[adj_[k].to]);
     if (max_in >= PredRow::kSourceCode) layout_ = FieldLayout::Exact;  // 16-bit codes cannot name them
   }
-  const bool compact = layout_ == FieldLayout::Compact;
-  if (compact) {
+  if (layout_ != FieldLayout::Exact) {
     build_in_lists();
     // Uninitialised: store_compact writes every vertex value, code and pair (c, d > c) of field c.
-    vdist_.resize(static_cast<size_t>(n_) * V_);
+    if (layout_ == FieldLayout::Compact) vdist_.resize(static_cast<size_t>(n_) * V_);
     city_tri_.resize(static_cast<size_t>(n_) * (n_ - 1) / 2);
     pcode_.resize(static_cast<size_t>(n_) * N_);
   } else {
@@ -438,7 +442,7 @@ void GeodesicOracle::allocate_fields(FieldLayout layout) {
 
 void GeodesicOracle::build_fields(int threads, FieldLayout layout) {
   run_stage(progress_, PreprocessStage::FieldSetup, [&] { allocate_fields(layout); });
-  const bool compact = layout_ == FieldLayout::Compact;
+  const bool compact = layout_ != FieldLayout::Exact;  // Compact or Paths: 16-bit codes, a triangle
   struct Work {
     DijkstraScratch heap;
     std::vector<double> dist;  // Compact: the run's doubles before storing
@@ -454,14 +458,16 @@ void GeodesicOracle::build_fields(int threads, FieldLayout layout) {
         for (int k = adj_start_[u]; k < adj_start_[u + 1]; ++k) src.emplace_back(adj_[k].to, adj_[k].len);
         Work& wk = work[t];
         if (!compact) {
-          dijkstra(u, src, &dist_[static_cast<size_t>(c) * N_], &pred_[static_cast<size_t>(c) * N_], wk.heap);
+          double* row = &dist_[static_cast<size_t>(c) * N_];
+          dijkstra(u, src, row, &pred_[static_cast<size_t>(c) * N_], wk.heap);
+          summarise_field(c, row);
         } else {
           wk.dist.resize(N_);
           wk.code.resize(N_);
           dijkstra(u, src, wk.dist.data(), nullptr, wk.heap, wk.code.data());  // the codes replace pred
           store_compact(c, wk.dist.data(), wk.code.data());
+          summarise_field(c, wk.dist.data());
         }
-        summarise_field(c);
       },
       [&](int done) { tick(done); });
   tick.finish();
@@ -473,7 +479,8 @@ GeodesicOracle::FieldRow GeodesicOracle::field_row(int c) const {
     r.exact_ = &dist_[static_cast<size_t>(c) * N_];
     return r;
   }
-  r.vertex_ = &vdist_[static_cast<size_t>(c) * V_];
+  if (layout_ == FieldLayout::Compact) r.vertex_ = &vdist_[static_cast<size_t>(c) * V_];
+  r.owner_ = this;
   r.cities_ = city_tri_.data();
   r.c_ = c;
   r.V_ = V_;
@@ -494,17 +501,18 @@ GeodesicOracle::PredRow GeodesicOracle::pred_row(int c) const {
   return r;
 }
 
-// Per field, right after it is stored (on the worker that ran it): the largest finite vertex
-// value as field() returns it (the move bound of move_toward_city), and the first city d > c it
-// does not reach (check_connected: the pairs city_distance reads from field c).
-void GeodesicOracle::summarise_field(int c) {
-  const FieldRow row = field_row(c);
+// Per field, right after its Dijkstra (on the worker that ran it), from the run's doubles: the
+// largest finite vertex value as field() returns it (the move bound of move_toward_city; Compact
+// stores floats), and the first city d > c it does not reach (check_connected: the pairs
+// city_distance reads from field c; every layout keeps those doubles).
+void GeodesicOracle::summarise_field(int c, const double* dist) {
+  const bool floats = layout_ == FieldLayout::Compact;
   double mx = 0.0;
   for (int w = 0; w < V_; ++w)
-    if (const double f = row[w]; std::isfinite(f)) mx = std::max(mx, f);
+    if (const double f = floats ? static_cast<float>(dist[w]) : dist[w]; std::isfinite(f)) mx = std::max(mx, f);
   field_max_[c] = mx;
   for (int d = c + 1; d < n_; ++d)
-    if (!std::isfinite(row[V_ + d])) {
+    if (!std::isfinite(dist[V_ + d])) {
       first_unreached_[c] = d;
       break;
     }
@@ -522,10 +530,16 @@ void GeodesicOracle::build_cell_bounds() {
       y0 = std::min(y0, p.y);
       x1 = std::max(x1, p.x);
       y1 = std::max(y1, p.y);
-      reachable = reachable && std::isfinite(field(0, w));
+      reachable = reachable && reaches(0, w);
     }
     if (reachable) cell_reach_diag_[k] = std::hypot(x1 - x0, y1 - y0);
   }
+}
+
+bool GeodesicOracle::reaches(int c, int node) const {
+  // Paths: reading a vertex value would re-sum its chain; the predecessor says as much.
+  if (layout_ == FieldLayout::Paths) return node == V_ + c || pred_row(c)[node] >= 0;
+  return std::isfinite(field(c, node));
 }
 
 double GeodesicOracle::city_distance(int i, int j) const {
@@ -772,7 +786,7 @@ double GeodesicOracle::point_city_distance(Point p, int c) const {
   if (!ex) ex = std::make_unique<VisibilityExpander>(*env_, cities_, *city_cells_);
   const FieldRow D = field_row(c);
   double best = kInf;
-  const bool exact = layout_ == FieldLayout::Exact;
+  const bool exact = layout_ != FieldLayout::Compact;     // Paths re-sums exact vertex values
   thread_local std::vector<std::pair<double, int>> near;  // Compact: (float-based sum, vertex)
   near.clear();
   // The first segment of a shortest path from p ends at a visible vertex or at c itself.

@@ -9,7 +9,8 @@
 // geodesic distance from the city to every node, with predecessors for the path.
 //
 // Memory: n (v + n) x 12 bytes for the fields (double distance + int predecessor) plus the edge
-// list; above kExactFieldBytes the compact layout (FieldLayout) takes n v x 6 + n^2 x 6 bytes.
+// list; above kExactFieldBytes the compact layout (FieldLayout) takes n v x 6 + n^2 x 6 bytes, or
+// n v x 2 + n^2 x 6 bytes when no node queries are expected (FieldLayout::Paths).
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -92,18 +93,24 @@ struct GraphEstimate {
 /// §4.3 approximation reads, are floats (n v x 4 bytes): 6 instead of 12 bytes per pair. So
 /// city_distance, city_path and point_city_distance are exactly as in the Exact layout;
 /// node_city can differ from it by float rounding (relative 6e-8) of the field values.
-enum class FieldLayout { Exact, Compact };
+/// Paths, when Exact would exceed kExactFieldBytes and the caller asks no node queries (the
+/// solvers without SolverInfo::node_queries: hgs, GENIUS): Compact without the vertex values,
+/// n (n - 1) / 2 x 8 + n (v + n) x 2 bytes (1.1 GB less at 5 000 cities on 55 000 vertices).
+/// Every query still answers, exactly as the Exact layout: a vertex value is re-summed along its
+/// predecessor chain when read (O(chain length) instead of one load), so node queries are slow.
+enum class FieldLayout { Exact, Compact, Paths };
 
 /// Largest Exact fields (bytes): 1 GiB (5 000 cities on 50 000 vertices need 3.3 GB Exact,
 /// 1.6 GB Compact). A constant, not the machine's memory, so that plans do not depend on it.
 inline constexpr double kExactFieldBytes = 1024.0 * 1024.0 * 1024.0;
 
-/// The layout GeodesicOracle uses for v map vertices and n cities (Compact also needs every
-/// node to have fewer than 65 534 reflex in-neighbours; beyond that it falls back to Exact).
-FieldLayout field_layout(int vertices, int cities);
+/// The layout GeodesicOracle uses for v map vertices and n cities: Exact up to kExactFieldBytes,
+/// then Compact, or Paths when `node_queries` is false (Compact and Paths also need every node to
+/// have fewer than 65 534 reflex in-neighbours; beyond that the oracle falls back to Exact).
+FieldLayout field_layout(int vertices, int cities, bool node_queries = true);
 
 /// Bytes of the distance fields in that layout.
-double field_bytes(int vertices, int cities);
+double field_bytes(int vertices, int cities, bool node_queries = true);
 
 /// Cities must lie in W (CityCells of env). O(samples / sources) of the graph build.
 GraphEstimate estimate_graph(const mesh::Environment& env, const std::vector<Point>& cities, int samples = 64);
@@ -163,7 +170,7 @@ class GeodesicOracle final : public Oracle {
    public:
     double operator[](int node) const {
       if (exact_) return exact_[node];
-      if (node < V_) return vertex_[node];
+      if (node < V_) return vertex_ ? vertex_[node] : owner_->exact_vertex_field(c_, node);
       const int d = node - V_;
       if (d == c_) return 0.0;
       return d > c_ ? cities_[static_cast<size_t>(c_) * (2 * n_ - c_ - 1) / 2 + (d - c_ - 1)]
@@ -173,8 +180,9 @@ class GeodesicOracle final : public Oracle {
    private:
     friend class GeodesicOracle;
     const double* exact_ = nullptr;   // Exact layout: the row
-    const float* vertex_ = nullptr;   // Compact: vertex values of the row
-    const double* cities_ = nullptr;  // Compact: the city-city triangle
+    const float* vertex_ = nullptr;   // Compact: vertex values of the row (Paths: none, re-summed by owner_)
+    const double* cities_ = nullptr;  // Compact, Paths: the city-city triangle
+    const GeodesicOracle* owner_ = nullptr;
     int c_ = 0, V_ = 0, n_ = 0;
   };
   /// The predecessors of one city's field: the node before `node` on its shortest path from the
@@ -223,7 +231,9 @@ class GeodesicOracle final : public Oracle {
   void build_in_lists();
   double exact_vertex_field(int c, int w) const;  // the double the Dijkstra computed, in either layout
   void store_compact(int c, const double* dist, const uint16_t* code);
-  void summarise_field(int c);  // field_max_[c] and first_unreached_[c] from the stored field
+  // field_max_[c] and first_unreached_[c] from the Dijkstra's doubles of field c (`dist`, N_ values).
+  void summarise_field(int c, const double* dist);
+  bool reaches(int c, int node) const;  // field c has a path to the node
   void build_cell_bounds();
   const std::vector<double>& vertex_row(int w) const;  // lazily computed vertex-vertex distances (§4.4)
 
@@ -247,8 +257,8 @@ class GeodesicOracle final : public Oracle {
   FieldArray<double> dist_;           // Exact: n x N
   FieldArray<int> pred_;              // Exact: n x N
   FieldArray<float> vdist_;           // Compact: n x V
-  FieldArray<double> city_tri_;       // Compact: city pairs i < j, row-major triangle
-  FieldArray<uint16_t> pcode_;        // Compact: n x N PredRow codes
+  FieldArray<double> city_tri_;       // Compact, Paths: city pairs i < j, row-major triangle
+  FieldArray<uint16_t> pcode_;        // Compact, Paths: n x N PredRow codes
   std::vector<int> first_unreached_;  // per field c: the smallest city d > c it does not reach, or -1
   std::vector<int> in_start_;         // Compact: CSR of every node's reflex in-neighbours (ascending)
   std::vector<int> in_from_;

@@ -273,12 +273,12 @@ void check_cities_reachable(const mesh::Environment& env, const std::vector<geom
 }
 
 // Refuses, before building them, distance structures above memory_limit_mb().
-void check_memory(const mesh::Environment& env, const std::vector<Point>& points) {
+void check_memory(const mesh::Environment& env, const std::vector<Point>& points, bool node_queries) {
   // The distance fields dominate memory (paths::field_bytes: 12 bytes per city x graph node, or
   // about 6 in the compact layout of large maps). Refuse up front instead of failing half-way.
   const int vertices = env.partition().vertex_count(), cities = static_cast<int>(points.size());
   const double nodes = static_cast<double>(vertices) + cities;
-  const double need_mb = paths::field_bytes(vertices, cities) / (1024.0 * 1024.0);
+  const double need_mb = paths::field_bytes(vertices, cities, node_queries) / (1024.0 * 1024.0);
   const double limit_mb = memory_limit_mb();
   if (need_mb > limit_mb)
     throw InputError(fmt::format(
@@ -400,11 +400,14 @@ FleetIds fleet_ids(const Fleet& fleet, const ProblemInput& in, const OracleCitie
 }
 
 std::unique_ptr<paths::Oracle> build_oracle(const mesh::Environment* env, const std::vector<Point>& points,
-                                            geometry::Metric metric, const ProblemOptions& opt) {
+                                            geometry::Metric metric, const ProblemOptions& opt, int goals) {
   if (!env) return std::make_unique<paths::EuclideanOracle>(points, metric);
-  paths::run_stage(opt.progress, paths::PreprocessStage::GraphEstimate, [&] { check_memory(*env, points); });
+  const bool node_queries = !opt.node_queries || opt.node_queries(goals);
+  paths::run_stage(opt.progress, paths::PreprocessStage::GraphEstimate, [&] { check_memory(*env, points, node_queries); });
   try {
-    return std::make_unique<paths::GeodesicOracle>(*env, points, opt.threads, opt.progress);
+    const paths::FieldLayout layout =
+        paths::field_layout(env->partition().vertex_count(), static_cast<int>(points.size()), node_queries);
+    return std::make_unique<paths::GeodesicOracle>(*env, points, opt.threads, opt.progress, layout);
   } catch (const InputError& e) {
     // Re-word oracle indices (depot first) as input city indices.
     throw InputError(std::string(e.what()) + " (oracle index; 0 = depot)");
@@ -522,7 +525,7 @@ Problem Problem::from_input(ProblemInput in, const ProblemOptions& opt) {
   pr.points_ = std::move(oc.points);
   pr.input_index_ = std::move(oc.input_index);
   pr.oracle_index_ = std::move(oc.oracle_index);
-  pr.oracle_ = build_oracle(pr.env_.get(), pr.points_, in.metric, opt);
+  pr.oracle_ = build_oracle(pr.env_.get(), pr.points_, in.metric, opt, pr.goals_);
   pr.input_ = std::move(in);
   check_fleet_limits(pr);
   pr.prep_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

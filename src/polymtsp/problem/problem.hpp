@@ -10,6 +10,7 @@
 // terminals: each distinct robot start or fixed end that is not the depot (issue 14; none
 // without a fleet, so m = goals + 1). input_index() and oracle_index() map between input cities
 // and oracle cities.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -41,7 +42,14 @@ struct ProblemOptions {
   Point depot_point{};                   ///< for DepotRule::Point (map units, the input's own coordinates)
   int depot_city = 0;                    ///< for DepotRule::InputCity (0-based)
   int threads = 0;                       ///< preprocessing threads (0 = all cores)
-  paths::ProgressFn progress;            ///< preprocessing progress (empty: none); see GeodesicOracle
+  /// Whether the solvers to run ask the oracle's node queries (SolverInfo::node_queries: the SOM
+  /// family, hgs when it seeds with SOM), called with the goal count once the cities are known;
+  /// empty: yes. false lets a map whose exact fields pass paths::kExactFieldBytes store no vertex
+  /// values (paths::FieldLayout::Paths: 4 bytes less per city x map vertex); node queries then
+  /// still answer exactly, re-summing predecessor chains, but slowly. Maps below that bound get
+  /// the same Exact fields either way.
+  std::function<bool(int goals)> node_queries;
+  paths::ProgressFn progress;  ///< preprocessing progress (empty: none); see GeodesicOracle
   /// The robots' starts, ends, limits and speeds (checked with check_fleet, then every start
   /// and fixed end must lie in the depot's free-space component). None: k robots at the depot,
   /// closed tours, speed 1, no limit, for whatever k the plan asks (the paper's fleet).

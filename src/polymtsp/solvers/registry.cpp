@@ -23,6 +23,15 @@ const std::vector<SolverInfo>& registry() {
   return table;
 }
 
+bool always_node_queries(const ParamValues&, int) { return true; }
+
+bool any_node_queries(const std::vector<std::pair<std::string, nlohmann::json>>& runs, int goals) {
+  return std::any_of(runs.begin(), runs.end(), [&](const auto& run) {
+    const SolverInfo& s = find_solver(run.first);
+    return s.node_queries && s.node_queries(resolve_params(s, run.second), goals);
+  });
+}
+
 std::string solver_names() {
   std::vector<std::string> names;
   for (const auto& s : registry()) names.push_back(s.name);

@@ -93,7 +93,21 @@ struct SolverInfo {
   std::vector<ParamSpec> params;
   bool reports_rings = false;  ///< the observer gets ring nodes (pictures per epoch: --frames)
   std::function<SolveResult(const SolverContext&, const ParamValues&)> solve;
+  /// Whether a run with these parameters on this many goals asks the oracle's node queries
+  /// (make_node, node_city, move_toward_city, node_node: paper §4.3, §4.4), not only city
+  /// distances and paths; empty: never. Callers building the problem for a set of solvers pass
+  /// whether any of them does (ProblemOptions::node_queries), so large maps keep only the fields
+  /// those solvers read.
+  std::function<bool(const ParamValues&, int goals)> node_queries;
 };
+
+/// Always asks node queries (the SOM family's SolverInfo::node_queries).
+bool always_node_queries(const ParamValues&, int goals);
+
+/// Whether any of the runs (solver name, its parameters as given in a suite or on the command
+/// line) asks node queries on `goals` goals (SolverInfo::node_queries). Throws InputError as
+/// find_solver and resolve_params.
+bool any_node_queries(const std::vector<std::pair<std::string, nlohmann::json>>& runs, int goals);
 
 /// Every solver, in the order `polymtsp solvers` lists them.
 const std::vector<SolverInfo>& registry();

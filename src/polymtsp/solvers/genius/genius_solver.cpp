@@ -29,10 +29,15 @@ GeniusParams params_from(const ParamValues& values, GeniusParams base) {
 
 namespace {
 SolverInfo describe(const char* name, const char* description, const GeniusParams& defaults) {
-  return {name, description, param_specs(defaults), false, [defaults](const SolverContext& ctx, const ParamValues& v) {
+  return {name,
+          description,
+          param_specs(defaults),
+          false,
+          [defaults](const SolverContext& ctx, const ParamValues& v) {
             return solve(ctx.oracle, ctx.robots, params_from(v, defaults), ctx.stop, ctx.seed, nullptr, {ctx.goals, ctx.fleet},
                          ctx.scale);
-          }};
+          },
+          /*node_queries: never*/ {}};
 }
 }  // namespace
 

@@ -136,6 +136,8 @@ HgsParams params_from(const ParamValues& v) {
   return p;
 }
 
+bool seeds(const HgsParams& params, int goals) { return params.seed_solver != "none" && goals <= params.seed_max_goals; }
+
 SolveResult solve(const SolverContext& ctx, const HgsParams& params) {
   const int n = goal_count(ctx);
   check_robots(ctx.robots, n);
@@ -152,7 +154,7 @@ SolveResult solve(const SolverContext& ctx, const HgsParams& params) {
   Trace seed_trace;
   // Every registry solver takes the fleet (issue 14), so the seed also serves fleets; SOM-cc's
   // length-limit repair often makes it the only feasible individual of a limited run.
-  if (params.seed_solver != "none" && n <= params.seed_max_goals) {
+  if (seeds(params, n)) {
     const SolverInfo& seeder = find_solver(params.seed_solver);
     const Observer quiet;                       // the seed's epochs are not this run's iterations
     const double seed_t0 = ctx.stop.elapsed();  // the seed's clock starts here
@@ -178,7 +180,9 @@ SolverInfo describe_hgs() {
           "hybrid genetic search for the min-max mTSP: giant tours, exact min-max Split, OX, granular local search, "
           "broken-pairs diversity",
           param_specs(HgsParams{}), false,
-          [](const SolverContext& ctx, const ParamValues& v) { return solve(ctx, params_from(v)); }};
+          [](const SolverContext& ctx, const ParamValues& v) { return solve(ctx, params_from(v)); },
+          // Only the SOM seed asks node queries.
+          [](const ParamValues& v, int goals) { return seeds(params_from(v), goals); }};
 }
 
 }  // namespace polymtsp::solvers::hgs

@@ -25,8 +25,12 @@ SolveResult solve_som_cc_genius(const SolverContext& ctx, const ParamValues& v) 
 }  // namespace
 
 SolverInfo describe_som_cc_genius() {
-  return {"som-cc+genius", "SOM-cc (paper defaults), then GENIUS's min-max tabu search and US from its tours (beyond the paper)",
-          genius::param_specs(genius::genius_fast()), true, solve_som_cc_genius};
+  return {"som-cc+genius",
+          "SOM-cc (paper defaults), then GENIUS's min-max tabu search and US from its tours (beyond the paper)",
+          genius::param_specs(genius::genius_fast()),
+          true,
+          solve_som_cc_genius,
+          always_node_queries};
 }
 
 }  // namespace polymtsp::solvers::hybrid

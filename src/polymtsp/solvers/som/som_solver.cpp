@@ -67,16 +67,23 @@ SolveResult solve_in_context(const SolverContext& ctx, const SomParams& params) 
 }
 
 SolverInfo describe_som_cc() {
-  return {"som-cc", "SOM with ring lengths from the city tours the rings represent (paper §5), the paper's best variant",
-          param_specs(), true, [](const SolverContext& ctx, const ParamValues& v) {
-            return solve_in_context(ctx, params_from(v, RingLength::CityTour));
-          }};
+  return {
+      "som-cc",
+      "SOM with ring lengths from the city tours the rings represent (paper §5), the paper's best variant",
+      param_specs(),
+      true,
+      [](const SolverContext& ctx, const ParamValues& v) { return solve_in_context(ctx, params_from(v, RingLength::CityTour)); },
+      always_node_queries};
 }
 
 SolverInfo describe_som_nm() {
   return {
-      "som-nm", "SOM with ring lengths from the node-node paths along the rings (paper §4.4)", param_specs(), true,
-      [](const SolverContext& ctx, const ParamValues& v) { return solve_in_context(ctx, params_from(v, RingLength::NodeNode)); }};
+      "som-nm",
+      "SOM with ring lengths from the node-node paths along the rings (paper §4.4)",
+      param_specs(),
+      true,
+      [](const SolverContext& ctx, const ParamValues& v) { return solve_in_context(ctx, params_from(v, RingLength::NodeNode)); },
+      always_node_queries};
 }
 
 }  // namespace polymtsp::solvers::som
