@@ -26,17 +26,23 @@ BENCHMARK_CAPTURE(BM_Preprocess, rus01_2331v, "maps/iron-harvest/rus01.txt")->Ar
 BENCHMARK_CAPTURE(BM_Preprocess, potholes, "maps/potholes.txt")->Arg(282)->Unit(benchmark::kMillisecond);
 
 // Preprocessing at scale (issue 16 item 3: <= 60 s on 2 threads, <= 2 GB): the stress map of
-// scripts/make_large_map.py, args {g, cities, threads}: g x g star holes of 5 vertices. The
-// full-size row (g = 100: 50 004 vertices, 5 000 cities) takes over a minute and ~1.9 GB: pick
-// rows with --benchmark_filter (e.g. PreprocessStarGrid/40 for the mid-size one).
+// scripts/make_large_map.py, args {g, cities, threads, node_queries}: g x g star holes of 5
+// vertices; node_queries 0 builds the fields a solver without node queries reads (hgs, GENIUS:
+// paths::FieldLayout::Paths above 1 GiB of exact fields), 1 those of the SOM. The full-size rows
+// (g = 100: 50 004 vertices, 5 000 cities) take about a minute and 0.8 / 1.9 GB each: pick rows
+// with --benchmark_filter (e.g. PreprocessStarGrid/40 for the mid-size ones).
 static void BM_PreprocessStarGrid(benchmark::State& state) {
   const int g = static_cast<int>(state.range(0)), n = static_cast<int>(state.range(1));
   const int threads = static_cast<int>(state.range(2));
+  const bool node_queries = state.range(3) != 0;
   const geometry::Domain d = bench::star_grid_domain(g, 5, 7);
   const auto cities = bench::grid_corner_cities(g, n, 7);
+  bench::reset_peak_rss();
   for (auto _ : state) {
     mesh::Environment env{geometry::Domain(d)};
-    paths::GeodesicOracle o(env, cities, threads);
+    const paths::FieldLayout layout =
+        paths::field_layout(env.partition().vertex_count(), static_cast<int>(cities.size()), node_queries);
+    paths::GeodesicOracle o(env, cities, threads, {}, layout);
     benchmark::DoNotOptimize(o.city_distance(0, o.city_count() - 1));  // n may exceed the corners
     state.counters["vertices"] = static_cast<double>(g) * g * 5 + 4;
     state.counters["cities"] = o.city_count();  // at most the (g + 1)^2 grid corners
@@ -45,12 +51,15 @@ static void BM_PreprocessStarGrid(benchmark::State& state) {
     state.counters["fields_s"] = o.stats().fields_seconds;
     // CPU ms per field (all threads' CPU time of the fields stage / cities): robust to a busy VM.
     state.counters["field_cpu_ms"] = o.stats().fields_cpu_seconds * 1000.0 / o.city_count();
+    state.counters["compact"] = o.layout() == paths::FieldLayout::Compact;  // 0: Exact or Paths
+    state.counters["peak_rss_mb"] = bench::peak_rss_mb();                   // the domain, the oracle and its build
   }
 }
 BENCHMARK(BM_PreprocessStarGrid)
-    ->Args({40, 2000, 1})
-    ->Args({40, 2000, 2})
-    ->Args({100, 5000, 2})
+    ->Args({40, 2000, 1, 1})
+    ->Args({40, 2000, 2, 1})
+    ->Args({100, 5000, 2, 1})
+    ->Args({100, 5000, 2, 0})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->UseRealTime();

@@ -23,24 +23,6 @@ static double cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-// Peak resident set of this process in MB since the last reset_peak_rss() (Linux VmHWM). The
-// benchmarks share one process, so each resets the peak first (clear_refs 5, Linux >= 4.0);
-// returns -1 where /proc does not offer it or the reset failed (the peak would be the process's).
-static bool peak_reset_ok = false;
-static void reset_peak_rss() {
-  std::ofstream out("/proc/self/clear_refs");
-  out << "5";
-  out.flush();
-  peak_reset_ok = static_cast<bool>(out);
-}
-static double peak_rss_mb() {
-  if (!peak_reset_ok) return -1;
-  std::ifstream in("/proc/self/status");
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;  // kB
-  return -1;
-}
-
 static void BM_Som(benchmark::State& state, const char* rel, solvers::som::RingLength variant) {
   const int n = static_cast<int>(state.range(0)), k = static_cast<int>(state.range(1));
   const int threads = state.range(2) > 0 ? static_cast<int>(state.range(2)) : 1;
@@ -52,7 +34,7 @@ static void BM_Som(benchmark::State& state, const char* rel, solvers::som::RingL
   solvers::som::SomParams params;
   params.ring_length = variant;
   double prep = 0, som = 0, prep_cpu = 0, som_cpu = 0, L = 0, epochs = 0;
-  reset_peak_rss();
+  bench::reset_peak_rss();
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = cpu_seconds();
@@ -75,7 +57,7 @@ static void BM_Som(benchmark::State& state, const char* rel, solvers::som::RingL
   state.counters["epochs_cpu_s"] = som_cpu;
   state.counters["epochs"] = epochs;
   state.counters["L"] = L;
-  state.counters["peak_rss_mb"] = peak_rss_mb();  // preprocessing and SOM (issue 16 item 5)
+  state.counters["peak_rss_mb"] = bench::peak_rss_mb();  // preprocessing and SOM (issue 16 item 5)
 }
 BENCHMARK_CAPTURE(BM_Som, cc_cha02_2108v, "maps/iron-harvest/cha02.txt", solvers::som::RingLength::CityTour)
     ->Args({570, 3, 1})

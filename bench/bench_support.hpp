@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -11,6 +12,28 @@
 #include "polymtsp/io/map_file.hpp"
 
 namespace polymtsp::bench {
+
+// Peak resident set of this process in MB since the last reset_peak_rss() (Linux VmHWM). The
+// benchmarks share one process, so each resets the peak first (clear_refs 5, Linux >= 4.0);
+// peak_rss_mb() returns -1 where /proc does not offer it or the reset failed (the peak would be
+// the process's).
+inline bool& peak_reset_ok() {
+  static bool ok = false;
+  return ok;
+}
+inline void reset_peak_rss() {
+  std::ofstream out("/proc/self/clear_refs");
+  out << "5";
+  out.flush();
+  peak_reset_ok() = static_cast<bool>(out);
+}
+inline double peak_rss_mb() {
+  if (!peak_reset_ok()) return -1;
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;  // kB
+  return -1;
+}
 
 inline std::string data_file(const std::string& rel) {
   const char* env = std::getenv("POLYMTSP_DATA_DIR");

@@ -161,9 +161,30 @@ TEST(GeniusTimeLimit, RefusesAMatrixAboveTheMemoryLimit) {
     FAIL() << "expected a refusal";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
-                 "problem too large for GENIUS: its distance matrix and neighbour lists need about 11 MB (1001 cities x 1001 "
+                 "problem too large for GENIUS: its distance matrix and neighbour lists need about 11.5 MB (1001 cities x 1001 "
                  "x 12 bytes), above the limit of 5 MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)");
   }
+}
+
+// A malformed limit is refused, never replaced by the default unnoticed; empty counts as unset.
+TEST(MemoryLimit, RefusesAMalformedValueNamingTheVariable) {
+  for (const char* bad : {"2G", "abc", "0", "-5", "nan", "inf", "1e999", " "}) {
+    SCOPED_TRACE(bad);
+    ScopedMemoryLimit limit(bad);
+    try {
+      (void)problem::memory_limit_mb();
+      FAIL() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                std::string("POLYMTSP_MEMORY_LIMIT_MB must be a positive number of megabytes, got '") + bad + "'");
+    }
+  }
+  {
+    ScopedMemoryLimit limit("2.5");
+    EXPECT_EQ(problem::memory_limit_mb(), 2.5);
+  }
+  ScopedMemoryLimit empty("");
+  EXPECT_GT(problem::memory_limit_mb(), 0.0);  // half the machine's memory
 }
 
 // Issue 15 item 4: HGS's float matrix (and the SOM polish, which builds the same matrix) is
@@ -173,7 +194,7 @@ TEST(HgsMemory, RefusesAMatrixAboveTheMemoryLimit) {
   const paths::EuclideanOracle o(random_points(1001, 10));
   EXPECT_NEAR(solvers::hgs::Instance::memory_mb(1002), 1002.0 * 1002 * 4 / (1024 * 1024), 1e-9);
   ScopedMemoryLimit limit("2");
-  const solvers::StopCondition stop;
+  const solvers::StopCondition stop(5.0);  // should the refusal break, the runs end soon and FAIL
   const solvers::Observer none;
   const solvers::SolverContext ctx{o, 1.0, 100.0, 3, 1, stop, none};
   try {
@@ -181,7 +202,7 @@ TEST(HgsMemory, RefusesAMatrixAboveTheMemoryLimit) {
     FAIL() << "expected a refusal";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
-                 "problem too large for HGS: its distance matrix needs about 4 MB (1002 cities x 1002 x 4 bytes), above the "
+                 "problem too large for HGS: its distance matrix needs about 3.83 MB (1002 cities x 1002 x 4 bytes), above the "
                  "limit of 2 MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)");
   }
   std::vector<std::vector<int>> tours = solvers::sweep_tours(o, 3);
@@ -191,7 +212,7 @@ TEST(HgsMemory, RefusesAMatrixAboveTheMemoryLimit) {
     FAIL() << "expected a refusal";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
-                 "problem too large for the polish (parameter polish): its distance matrix needs about 4 MB (1002 cities x "
+                 "problem too large for the polish (parameter polish): its distance matrix needs about 3.83 MB (1002 cities x "
                  "1002 x 4 bytes), above the limit of 2 MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)");
   }
   EXPECT_EQ(tours, before);  // refused before touching the plan

@@ -2,7 +2,8 @@
 # Runs every case of tests/bad_inputs/EXPECTED: the command must exit with status 2 within 10 s,
 # print exactly the expected one-line message on stderr and leave no output file behind (solve
 # and render get --out/--png into a scratch folder that must stay empty: no file, no temporary).
-# {dir} in the command is the bad_inputs folder (e.g. render --plan {dir}/plan.json).
+# {dir} in the command is the bad_inputs folder (e.g. render --plan {dir}/plan.json). Leading
+# NAME=VALUE words of the command are set in its environment (POLYMTSP_MEMORY_LIMIT_MB=1 solve).
 set -u
 BIN="$1"; DIR="$2"
 fail=0; n=0
@@ -15,6 +16,11 @@ while IFS='|' read -r file cmd expected; do
   want="${expected//\{file\}/$path}"
   want="${want//\{dir\}/$ABSDIR}"
   cmd="${cmd//\{dir\}/$ABSDIR}"
+  envs=()
+  while [[ "$cmd" =~ ^([A-Z_][A-Z0-9_]*=[^ ]*)\ (.*)$ ]]; do
+    envs+=("${BASH_REMATCH[1]}")
+    cmd="${BASH_REMATCH[2]}"
+  done
   extra=()
   case "$cmd" in
     solve*) extra=(--out "$tmp/outputs/plan.json" --png "$tmp/outputs/plan.png") ;;
@@ -23,7 +29,7 @@ while IFS='|' read -r file cmd expected; do
   esac
   mkdir -p "$tmp/outputs"
   # shellcheck disable=SC2086
-  timeout 10 "$BIN" $cmd "$path" "${extra[@]}" >"$tmp/out" 2>"$tmp/err"
+  timeout 10 env "${envs[@]}" "$BIN" $cmd "$path" "${extra[@]}" >"$tmp/out" 2>"$tmp/err"
   rc=$?
   got=$(cat "$tmp/err")
   if [[ $rc -ne 2 ]]; then echo "FAIL $file: exit code $rc (bad input must give 2)"; fail=1; continue; fi

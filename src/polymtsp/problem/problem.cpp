@@ -196,15 +196,25 @@ Point center_depot(const mesh::Environment& env) {
 }
 
 double memory_limit_mb() {
-  if (const char* env = std::getenv("POLYMTSP_MEMORY_LIMIT_MB")) {
+  if (const char* env = std::getenv("POLYMTSP_MEMORY_LIMIT_MB"); env && *env) {
+    // The whole text must be the number: a typo such as "2G" would otherwise fall back to the
+    // default limit unnoticed (or read as 2).
     char* end = nullptr;
     const double v = std::strtod(env, &end);
-    if (end != env && v > 0) return v;
+    if (end == env || *end != '\0' || !(v > 0) || !std::isfinite(v))
+      throw InputError(fmt::format("POLYMTSP_MEMORY_LIMIT_MB must be a positive number of megabytes, got '{}'", env));
+    return v;
   }
   // Default: half of the physical memory.
   const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
   if (pages > 0 && page > 0) return 0.5 * static_cast<double>(pages) * static_cast<double>(page) / (1024.0 * 1024.0);
   return 4096.0;
+}
+
+std::string format_megabytes(double mb) { return mb >= 100 ? fmt::format("{:.0f}", mb) : fmt::format("{:.3g}", mb); }
+
+std::string over_memory_limit(double limit_mb) {
+  return fmt::format("above the limit of {} MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)", format_megabytes(limit_mb));
 }
 
 namespace {
@@ -281,18 +291,19 @@ void check_memory(const mesh::Environment& env, const std::vector<Point>& points
   const double need_mb = paths::field_bytes(vertices, cities, node_queries) / (1024.0 * 1024.0);
   const double limit_mb = memory_limit_mb();
   if (need_mb > limit_mb)
-    throw InputError(fmt::format(
-        "problem too large: the distance fields need about {:.0f} MB ({} cities x {:.0f} graph nodes x {:.0f} bytes), "
-        "above the limit of {:.0f} MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)",
-        need_mb, points.size(), nodes, need_mb * 1024.0 * 1024.0 / (cities * nodes), limit_mb));
+    throw InputError(
+        fmt::format("problem too large: the distance fields need about {} MB ({} cities x {:.0f} graph nodes x "
+                    "{:.0f} bytes), {}",
+                    format_megabytes(need_mb), points.size(), nodes, need_mb * 1024.0 * 1024.0 / (cities * nodes),
+                    over_memory_limit(limit_mb)));
   // The visibility graph and its cone index grow super-linearly; estimated from a sample.
   const paths::GraphEstimate graph = paths::estimate_graph(env, points);
   if (need_mb + graph.megabytes() > limit_mb)
-    throw InputError(fmt::format(
-        "problem too large: the visibility graph needs about {:.0f} MB (~{:.2g} edges, ~{:.2g} view cones, extrapolated "
-        "from {} of {} sources) besides {:.0f} MB of distance fields, above the limit of {:.0f} MB (set "
-        "POLYMTSP_MEMORY_LIMIT_MB to change it)",
-        graph.megabytes(), graph.edges, graph.cones, graph.sampled, graph.sources, need_mb, limit_mb));
+    throw InputError(
+        fmt::format("problem too large: the visibility graph needs about {} MB (~{:.2g} edges, ~{:.2g} view "
+                    "cones, extrapolated from {} of {} sources) besides {} MB of distance fields, {}",
+                    format_megabytes(graph.megabytes()), graph.edges, graph.cones, graph.sampled, graph.sources,
+                    format_megabytes(need_mb), over_memory_limit(limit_mb)));
 }
 
 // The free space the robots move in: the depot's component of W at the robot radius.

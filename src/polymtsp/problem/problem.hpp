@@ -157,9 +157,18 @@ class Problem {
   double prep_seconds_ = 0;
 };
 
-/// Memory budget for one problem's distance structures: POLYMTSP_MEMORY_LIMIT_MB, else half of
-/// the physical memory.
+/// Memory budget for one problem's distance structures: POLYMTSP_MEMORY_LIMIT_MB (megabytes, a
+/// positive finite number; anything else is refused with InputError naming the variable, not
+/// ignored), else (unset or empty) half of the physical memory.
 double memory_limit_mb();
+
+/// A memory figure for messages: whole MB from 100 MB on, else 3 significant digits ("1.38"), so
+/// a need never reads as equal to the limit it exceeds.
+std::string format_megabytes(double mb);
+
+/// "above the limit of L MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)": the end of every
+/// memory refusal.
+std::string over_memory_limit(double limit_mb);
 
 /// Wanted clearance of the center depot: its distance to the nearest wall (obstacle or border
 /// edge of W), as a fraction of W's bounding-box diagonal (issue 11: a depot 1e-7 from a wall).

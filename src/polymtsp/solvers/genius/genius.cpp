@@ -38,9 +38,8 @@ void check_memory(int m) {
   const double need_mb = memory_mb(m), limit_mb = problem::memory_limit_mb();
   if (need_mb > limit_mb)
     throw InputError(fmt::format(
-        "problem too large for GENIUS: its distance matrix and neighbour lists need about {:.0f} MB ({} cities x {} x 12 "
-        "bytes), above the limit of {:.0f} MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)",
-        need_mb, m, m, limit_mb));
+        "problem too large for GENIUS: its distance matrix and neighbour lists need about {} MB ({} cities x {} x 12 bytes), {}",
+        problem::format_megabytes(need_mb), m, m, problem::over_memory_limit(limit_mb)));
 }
 
 int matrix_nodes(int cities, const std::vector<RobotSpec>* fleet) {

@@ -19,10 +19,8 @@ double Instance::memory_mb(int ids) {
 void Instance::check_memory(int ids, std::string_view user) {
   const double need = memory_mb(ids), limit = problem::memory_limit_mb();
   if (need > limit)
-    throw InputError(fmt::format(
-        "problem too large for {}: its distance matrix needs about {:.0f} MB ({} cities x {} x 4 bytes), above the limit "
-        "of {:.0f} MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)",
-        user, need, ids, ids, limit));
+    throw InputError(fmt::format("problem too large for {}: its distance matrix needs about {} MB ({} cities x {} x 4 bytes), {}",
+                                 user, problem::format_megabytes(need), ids, ids, problem::over_memory_limit(limit)));
 }
 
 namespace {
