@@ -552,4 +552,15 @@ TEST(Runner, FleetRunsRecordMaxTimeAndFeasibility) {
   }
   const std::string md2 = slurp(pb::write_report(ro).markdown_path);
   EXPECT_NE(md2.find("**f k=2** (genius-fast, "), std::string::npos) << md2;
+
+  // A line whose trial is not an integer is malformed (skipped and counted), not truncated.
+  EXPECT_EQ(pb::write_report(ro).malformed_lines, 0);
+  json half = lines.at("f|genius-fast|2|0");
+  half["key"] = "f|genius-fast|2|1.5";
+  half["trial"] = 1.5;
+  {
+    std::ofstream add(t.path / "out" / "runs.jsonl", std::ios::app);
+    add << half.dump() << "\n";
+  }
+  EXPECT_EQ(pb::write_report(ro).malformed_lines, 1);
 }

@@ -79,7 +79,7 @@ std::optional<Run> parse_run(const std::string& line) {
     r.solver = r.j.at("solver");
     r.k = json_int(r.j.at("k"), "k", 1, std::numeric_limits<int>::max());
     r.n = json_int(r.j.at("n"), "n", 0, std::numeric_limits<int>::max());
-    r.trial = r.j.value("trial", 0);
+    r.trial = r.j.contains("trial") ? json_int(r.j["trial"], "trial", 0, std::numeric_limits<int>::max()) : 0;
     r.valid = r.j.value("valid", false);
     r.fleet = r.j.contains("fleet");
     r.feasible = r.j.value("feasible", true);
