@@ -95,7 +95,7 @@ struct GraphEstimate {
 /// node_city can differ from it by float rounding (relative 6e-8) of the field values.
 /// Paths, when Exact would exceed kExactFieldBytes and the caller asks no node queries (the
 /// solvers without SolverInfo::node_queries: hgs, GENIUS): Compact without the vertex values,
-/// n (n - 1) / 2 x 8 + n (v + n) x 2 bytes (1.1 GB less at 5 000 cities on 55 000 vertices).
+/// n (n - 1) / 2 x 8 + n (v + n) x 2 bytes (1.0 GB less at 5 000 cities on 50 000 vertices).
 /// Every query still answers, exactly as the Exact layout: a vertex value is re-summed along its
 /// predecessor chain when read (O(chain length) instead of one load), so node queries are slow.
 enum class FieldLayout { Exact, Compact, Paths };
