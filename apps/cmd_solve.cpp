@@ -157,7 +157,9 @@ Plan plan_with_flags(const Problem& pr, const PlanRequest& rq) {
 }
 
 int cmd_solve(SolveOptions& so) {
-  // Request errors (solver, its flags, --frames) come before any file is read.
+  // Request errors (solver, its flags, --frames, the memory limit's variable) come before any file
+  // is read.
+  (void)problem::memory_limit_mb();
   const solvers::SolverInfo& solver = solvers::find_solver(so.solver);
   const bool robots_given = so.robots > 0;
   std::optional<problem::Fleet> fleet = fleet_of_flags(so);

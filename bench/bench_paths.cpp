@@ -51,8 +51,8 @@ static void BM_PreprocessStarGrid(benchmark::State& state) {
     state.counters["fields_s"] = o.stats().fields_seconds;
     // CPU ms per field (all threads' CPU time of the fields stage / cities): robust to a busy VM.
     state.counters["field_cpu_ms"] = o.stats().fields_cpu_seconds * 1000.0 / o.city_count();
-    state.counters["compact"] = o.layout() == paths::FieldLayout::Compact;  // 0: Exact or Paths
-    state.counters["peak_rss_mb"] = bench::peak_rss_mb();                   // the domain, the oracle and its build
+    state.counters["layout"] = static_cast<int>(o.layout());  // 0 Exact, 1 Compact, 2 Paths
+    state.counters["peak_rss_mb"] = bench::peak_rss_mb();     // the domain, the oracle and its build
   }
 }
 BENCHMARK(BM_PreprocessStarGrid)

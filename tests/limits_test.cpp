@@ -100,7 +100,7 @@ TEST(GraphEstimate, ProblemRefusesAGraphAboveTheMemoryLimit) {
     FAIL() << "expected a refusal";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("problem too large: the visibility graph needs about"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("above the limit of 0 MB"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("above the limit of 0.01 MB"), std::string::npos) << e.what();
   }
 }
 
@@ -201,9 +201,11 @@ TEST(HgsMemory, RefusesAMatrixAboveTheMemoryLimit) {
     (void)solvers::hgs::solve(ctx, solvers::hgs::HgsParams{});
     FAIL() << "expected a refusal";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "problem too large for HGS: its distance matrix needs about 3.83 MB (1002 cities x 1002 x 4 bytes), above the "
-                 "limit of 2 MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)");
+    EXPECT_STREQ(
+        e.what(),
+        "problem too large for HGS: its distance matrix needs about 3.83 MB (1002 x 1002 x 4 bytes: 1001 cities and the open "
+        "end), above the "
+        "limit of 2 MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)");
   }
   std::vector<std::vector<int>> tours = solvers::sweep_tours(o, 3);
   const std::vector<std::vector<int>> before = tours;
@@ -212,8 +214,8 @@ TEST(HgsMemory, RefusesAMatrixAboveTheMemoryLimit) {
     FAIL() << "expected a refusal";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
-                 "problem too large for the polish (parameter polish): its distance matrix needs about 3.83 MB (1002 cities x "
-                 "1002 x 4 bytes), above the limit of 2 MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)");
+                 "problem too large for the polish (parameter polish): its distance matrix needs about 3.83 MB (1002 x 1002 x 4 "
+                 "bytes: 1001 cities and the open end), above the limit of 2 MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)");
   }
   EXPECT_EQ(tours, before);  // refused before touching the plan
 }

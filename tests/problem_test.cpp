@@ -121,8 +121,9 @@ void expect_same_problem(const problem::Problem& a, const problem::Problem& b) {
 
 }  // namespace
 
-// ProblemOptions::node_queries is asked once, with the goal count (the depot is extra); maps
-// whose exact fields fit kExactFieldBytes keep the Exact layout whatever it answers.
+// ProblemOptions::node_queries is asked once, with the goal count (the depot and a fleet's
+// terminals are extra cities, not goals); maps whose exact fields fit kExactFieldBytes keep the
+// Exact layout whatever it answers.
 TEST(FromPolygon, AsksNodeQueriesWithTheGoalCount) {
   for (const bool answer : {false, true}) {
     std::vector<int> asked;
@@ -131,9 +132,14 @@ TEST(FromPolygon, AsksNodeQueriesWithTheGoalCount) {
       asked.push_back(goals);
       return answer;
     };
+    problem::Fleet fleet;
+    fleet.robots.resize(2);
+    fleet.robots[0].start = Point{10, 1};  // a terminal: an oracle city that is no goal
+    opt.fleet = fleet;
     const problem::Problem pr = problem::Problem::from_polygon(kBorder, kHoles, kCities, opt);
     EXPECT_EQ(asked, std::vector<int>{12});
     EXPECT_EQ(pr.goal_count(), 12);
+    EXPECT_EQ(pr.oracle().city_count(), 14);  // depot + 12 goals + the start
     const auto* geo = dynamic_cast<const paths::GeodesicOracle*>(&pr.oracle());
     ASSERT_NE(geo, nullptr);
     EXPECT_EQ(geo->layout(), paths::FieldLayout::Exact);

@@ -84,7 +84,8 @@ for _ in $(seq 100); do
   [ "$state" = T ] || [ "$state" = Z ] || [ -z "$state" ] && break
   sleep 0.05
 done
-[ "$state" = T ] || fail "shard 2/4 ended before it could be frozen (state '$state')"
+[ "$state" = T ] || [ "$state" = Z ] || [ -z "$state" ] || fail "shard 2/4 still not stopped 5 s after SIGSTOP (state '$state')"
+[ "$state" = T ] || fail "shard 2/4 ended before it could be frozen (state '${state:-gone}')"
 Dre=$(printf '%s' "$D" | sed 's/[][\.*^$+?(){}|]/\\&/g')
 expect_refusal "polymtsp: error: $Dre/runs-2-of-4\.jsonl: another bench process is writing shard 2/4 into this folder; wait for it to end, then use --resume" \
   "$S" --out "$D" --shard 2/4 -j 1 --resume

@@ -84,12 +84,15 @@ class CountingOracle final : public paths::Oracle {
 // SolverInfo::node_queries is what decides whether a large map keeps the fields node queries
 // read (ProblemOptions::node_queries, paths::FieldLayout::Paths): a run it declares free of them
 // must ask none, and one it declares asking them must ask them (else the flag wastes memory).
-// Default parameters, and hgs without its SOM seed too.
+// Default parameters, and hgs without its SOM seed (none, or more goals than seed_max_goals) too.
 TEST_P(SolverContract, AsksNodeQueriesExactlyWhenItSaysSo) {
   const solvers::SolverInfo& info = solvers::find_solver(GetParam());
   const Problem& pr = warehouse();
   std::vector<nlohmann::json> cases{nlohmann::json::object()};
-  if (solvers::find_param(info, "seed_solver")) cases.push_back({{"seed_solver", "none"}});
+  if (solvers::find_param(info, "seed_solver")) {
+    cases.push_back({{"seed_solver", "none"}});
+    cases.push_back({{"seed_max_goals", pr.goal_count() - 1}});  // too many goals to seed
+  }
   for (const nlohmann::json& given : cases) {
     SCOPED_TRACE(given.dump());
     const solvers::ParamValues values = solvers::resolve_params(info, given);

@@ -46,6 +46,14 @@ Plan plan(const Problem& pr, const PlanRequest& rq) {
   const solvers::SolverInfo& solver = solvers::find_solver(rq.solver);
   const solvers::ParamValues values = solvers::resolve_params(solver, rq.params);
   check_request(pr, rq);
+  // A problem built without node queries (ProblemOptions::node_queries) on a large map keeps no
+  // vertex values: a SOM run would answer exactly but re-sum a predecessor chain per vertex read.
+  const auto* geo = dynamic_cast<const paths::GeodesicOracle*>(&pr.oracle());
+  if (geo && geo->layout() == paths::FieldLayout::Paths && solver.node_queries && solver.node_queries(values, pr.goal_count()))
+    throw InputError(
+        fmt::format("solver {} asks node queries, but the problem was built without them "
+                    "(ProblemOptions::node_queries answered false for {} goals)",
+                    solver.name, pr.goal_count()));
   const int k = robots_of(pr, rq);
   Plan p;
   p.fleet = pr.robot_specs(k);

@@ -265,6 +265,9 @@ RunnerSummary run_suite(const Suite& suite, const RunnerOptions& opt, const std:
   if (opt.jobs < 1) throw InputError(fmt::format("--jobs must be >= 1, got {}", opt.jobs));
   if (opt.shards < 1 || opt.shard < 1 || opt.shard > opt.shards)
     throw InputError(fmt::format("bad shard {}/{}: expected I/N with 1 <= I <= N", opt.shard, opt.shards));
+  // A malformed POLYMTSP_MEMORY_LIMIT_MB is refused here, not blamed on a problem or recorded as
+  // every run's error (the solvers read it too).
+  (void)problem::memory_limit_mb();
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path dir(opt.out_dir);
   const auto all = enumerate_runs(suite);

@@ -36,7 +36,7 @@ struct RunnerSummary {
 /// Prepares the problems with runs to do first (sensing where the suite asks for it; cached as
 /// out_dir/problems/NAME-KEY.txt, ProblemSpec::sensing_key), before out_dir is created or
 /// touched; then claims the shard's run file (ShardWriter, run_store.hpp) and runs. Throws
-/// InputError on bad input before any run: bad problems (or a k above a problem's cities),
+/// InputError on bad input before any run: a malformed POLYMTSP_MEMORY_LIMIT_MB, bad problems (or a k above a problem's cities),
 /// another writer of this shard or of another shard count, another suite in the folder, or,
 /// without `resume`, runs of this shard already recorded in the folder.
 RunnerSummary run_suite(const Suite& suite, const RunnerOptions& opt, const std::function<void(const Progress&)>& progress);

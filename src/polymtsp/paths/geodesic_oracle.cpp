@@ -592,8 +592,10 @@ double GeodesicOracle::approx_node_city_path(const Node& v, int c, bool refine, 
   for (int w : cell.vertices) {
     // |v, w| >= 0, so a vertex whose field value alone reaches the best sum cannot win (rounding
     // is monotone: fl(|v, w| + D[w]) >= D[w]); its square root is not computed.
-    if (!(D[w] < best_len)) continue;
-    const double l = distance(v.p, P.point(w)) + D[w];
+    // (Read once: in the Paths layout a read re-sums the vertex's predecessor chain.)
+    const double dw = D[w];
+    if (!(dw < best_len)) continue;
+    const double l = distance(v.p, P.point(w)) + dw;
     if (l < best_len) {
       best_len = l;
       best = w;
@@ -618,7 +620,8 @@ double GeodesicOracle::approx_node_city_path(const Node& v, int c, bool refine, 
     return distance(v.p, cities_[c]);
   }
   // The chain w ... city c, in a stack buffer when short (the usual case; a thread-local vector
-  // otherwise), so this hot path touches no heap or thread-local storage.
+  // otherwise), so this hot path touches no heap or thread-local storage (in the Exact and
+  // Compact layouts; Paths re-sums vertex values in exact_vertex_field's own buffer).
   int small[128];
   size_t chain_len = 0;
   int u = best;

@@ -93,8 +93,8 @@ struct GraphEstimate {
 /// §4.3 approximation reads, are floats (n v x 4 bytes): 6 instead of 12 bytes per pair. So
 /// city_distance, city_path and point_city_distance are exactly as in the Exact layout;
 /// node_city can differ from it by float rounding (relative 6e-8) of the field values.
-/// Paths, when Exact would exceed kExactFieldBytes and the caller asks no node queries (the
-/// solvers without SolverInfo::node_queries: hgs, GENIUS): Compact without the vertex values,
+/// Paths, when Exact would exceed kExactFieldBytes and the caller asks no node queries (runs whose
+/// SolverInfo::node_queries is false: GENIUS, hgs without its SOM seed): Compact without the vertex values,
 /// n (n - 1) / 2 x 8 + n (v + n) x 2 bytes (1.0 GB less at 5 000 cities on 50 000 vertices).
 /// Every query still answers, exactly as the Exact layout: a vertex value is re-summed along its
 /// predecessor chain when read (O(chain length) instead of one load), so node queries are slow.
@@ -260,7 +260,7 @@ class GeodesicOracle final : public Oracle {
   FieldArray<double> city_tri_;       // Compact, Paths: city pairs i < j, row-major triangle
   FieldArray<uint16_t> pcode_;        // Compact, Paths: n x N PredRow codes
   std::vector<int> first_unreached_;  // per field c: the smallest city d > c it does not reach, or -1
-  std::vector<int> in_start_;         // Compact: CSR of every node's reflex in-neighbours (ascending)
+  std::vector<int> in_start_;         // Compact, Paths: CSR of every node's reflex in-neighbours (ascending)
   std::vector<int> in_from_;
   // Bounds for skipping moves that round to nothing (move_toward_city): the largest finite
   // vertex value of each city's field (world units), and each cell's bounding-box diagonal

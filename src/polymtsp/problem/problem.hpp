@@ -162,8 +162,8 @@ class Problem {
 /// ignored), else (unset or empty) half of the physical memory.
 double memory_limit_mb();
 
-/// A memory figure for messages: whole MB from 100 MB on, else 3 significant digits ("1.38"), so
-/// a need never reads as equal to the limit it exceeds.
+/// A memory figure for messages: whole MB from 100 MB on, else 3 significant digits ("1.38"; a
+/// 1.38 MB need then no longer reads "about 1 MB" against a limit of 1 MB).
 std::string format_megabytes(double mb);
 
 /// "above the limit of L MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)": the end of every

@@ -19,8 +19,10 @@ double Instance::memory_mb(int ids) {
 void Instance::check_memory(int ids, std::string_view user) {
   const double need = memory_mb(ids), limit = problem::memory_limit_mb();
   if (need > limit)
-    throw InputError(fmt::format("problem too large for {}: its distance matrix needs about {} MB ({} cities x {} x 4 bytes), {}",
-                                 user, problem::format_megabytes(need), ids, ids, problem::over_memory_limit(limit)));
+    // ids = the cities (depot, goals, fleet terminals) + the open end's id.
+    throw InputError(fmt::format(
+        "problem too large for {}: its distance matrix needs about {} MB ({} x {} x 4 bytes: {} cities and the open end), {}",
+        user, problem::format_megabytes(need), ids, ids, ids - 1, problem::over_memory_limit(limit)));
 }
 
 namespace {
