@@ -137,6 +137,38 @@ TEST(Locator, MatchesBruteForce) {
   }
 }
 
+// locate_from(from, p) answers `from` when that closed cell holds p and locate(p) otherwise: on
+// random points, on cell vertices and on points of cell edges (shared edges are where a walk must
+// not answer by itself), from every kind of start (the cell itself, a neighbour, a far cell).
+TEST(Locator, LocateFromAgreesWithLocate) {
+  std::mt19937_64 rng(12);
+  int walked = 0;
+  for (uint64_t seed = 1; seed <= 30; ++seed) {
+    SCOPED_TRACE(seed);
+    const Environment env(polymtsp::testing::random_domain(seed, 5));
+    const auto& P = env.partition();
+    std::vector<Point> probes;
+    for (int i = 0; i < 500; ++i) probes.push_back(polymtsp::testing::random_point_in_box(rng, env.domain()));
+    for (int c = 0; c < P.cell_count(); ++c) {
+      const auto pts = P.cell_points(c);
+      probes.push_back(pts[0]);
+      probes.push_back(lerp(pts[0], pts[1], 0.5));  // on an edge (exactly or within rounding)
+    }
+    std::uniform_int_distribution<int> any_cell(0, P.cell_count() - 1);
+    for (const Point& p : probes) {
+      const int want = env.locate(p);
+      for (const int from : {want >= 0 ? want : 0, any_cell(rng)}) {
+        const auto pts = P.cell_points(from);
+        const bool in_from = point_in_convex(pts.data(), static_cast<int>(pts.size()), p) != PointInConvex::Outside;
+        const int got = env.locator().locate_from(from, p);
+        ASSERT_EQ(got, in_from ? from : want) << "p = (" << p.x << ", " << p.y << "), from " << from;
+        walked += !in_from && got >= 0;
+      }
+    }
+  }
+  EXPECT_GT(walked, 1000);  // points outside the start cell (walked to, or located) were asked
+}
+
 // Every vertex of the partition lies in some (closed) cell, so the locator must find one for each,
 // including the vertices with the largest x or y, where the scaled bucket coordinate can round past
 // the grid (regression: a border vertex at the maximum x was reported outside W).

@@ -88,4 +88,38 @@ int CellLocator::locate(Point p) const {
   return -1;
 }
 
+int CellLocator::locate_from(int from, Point p) const {
+  // A visibility walk: step into the neighbour across the first edge that p is strictly beyond
+  // (never straight back). It may cycle in a non-Delaunay partition, hence the step limit.
+  int cur = from, prev = -1;
+  for (int step = 0; step <= kMaxWalk; ++step) {
+    const auto pts = partition_->cell_points(cur);
+    const auto& nbs = partition_->cell(cur).neighbors;
+    const int n = static_cast<int>(pts.size());
+    int next = -1;
+    bool beyond = false, on_edge = false;
+    for (int e = 0; e < n; ++e) {
+      const geometry::Orientation o = geometry::orientation(pts[e], pts[e + 1 == n ? 0 : e + 1], p);
+      if (o == geometry::Orientation::Clockwise) {
+        beyond = true;
+        if (nbs[e] >= 0 && nbs[e] != prev) {
+          next = nbs[e];
+          break;
+        }
+      } else if (o == geometry::Orientation::Collinear) {
+        on_edge = true;
+      }
+    }
+    if (!beyond) {
+      // p is in the closed cell: the answer for `from`; elsewhere only strictly inside.
+      if (cur == from || !on_edge) return cur;
+      break;
+    }
+    if (next < 0) break;
+    prev = cur;
+    cur = next;
+  }
+  return locate(p);
+}
+
 }  // namespace polymtsp::mesh

@@ -16,6 +16,14 @@ class CellLocator {
   /// When p lies on a shared edge any of the touching cells may be returned.
   int locate(Point p) const;
 
+  /// A cell containing p (closed), found by walking from cell `from` (a valid cell id) when p is
+  /// near it: `from` itself when it holds p; otherwise the cell holding p strictly inside, reached
+  /// through cell edges that p lies beyond (such a cell is the only one holding p, so locate(p)
+  /// gives the same); locate(p) for the rest (p on an edge, behind an obstacle edge, a walk longer
+  /// than kMaxWalk cells). For points that moved a little, e.g. SOM nodes (paper §4.3).
+  int locate_from(int from, Point p) const;
+  static constexpr int kMaxWalk = 32;
+
   int grid_width() const { return nx_; }
   int grid_height() const { return ny_; }
 

@@ -688,28 +688,9 @@ Node GeodesicOracle::move_toward_city(const Node& v, int c, double t) const {
     const double seg = distance(path[k], path[k + 1]);
     if (remaining <= seg) {
       const Point q = seg > 0 ? geometry::lerp(path[k], path[k + 1], remaining / seg) : path[k + 1];
-      // Small moves usually stay in the node's cell: test it before the bucket grid.
-      int cell = -1;
-      if (k == 0) {
-        const auto& P = env_->partition();
-        const auto pts = P.cell_points(v.cell);
-        const int m = static_cast<int>(pts.size());
-        if (geometry::point_in_convex(pts.data(), m, q) != geometry::PointInConvex::Outside) {
-          cell = v.cell;
-        } else {
-          // Left the cell: try the cells across the edges that q is beyond. A cell that holds q
-          // strictly inside is the only cell holding it, so this agrees with locate() exactly.
-          const mesh::Cell& vc = P.cell(v.cell);
-          for (int e = 0; e < m && cell < 0; ++e) {
-            const int nb = vc.neighbors[e];
-            if (nb < 0 || geometry::orientation(pts[e], pts[(e + 1) % m], q) != geometry::Orientation::Clockwise) continue;
-            const auto npts = P.cell_points(nb);
-            if (geometry::point_in_convex(npts.data(), static_cast<int>(npts.size()), q) == geometry::PointInConvex::Inside)
-              cell = nb;
-          }
-        }
-      }
-      if (cell < 0) cell = env_->locate(q);
+      // On the first segment q is usually in the node's cell or a few cells away: walk there
+      // from the node's cell instead of asking the bucket grid (the same cell; locate_from).
+      const int cell = k == 0 ? env_->locator().locate_from(v.cell, q) : env_->locate(q);
       if (cell >= 0) return {q, cell};
       // Rounding put q a hair outside W (segments along an obstacle edge): fall back to the nearer
       // segment end, which is exactly in W (v itself or a map vertex or the city).

@@ -55,7 +55,9 @@ class Network {
     node_city_.assign(nodes_.size(), -1);
     city_node_.assign(n_ + 1, -1);
     depot_node_.assign(k_, -1);
-    stamp_.assign(nodes_.size(), 0);
+    inhibit_.assign(nodes_.size(), 0.0);
+    xs_.assign(nodes_.size(), 0.0);
+    ys_.assign(nodes_.size(), 0.0);
     ring_len_.assign(k_, 0.0);
     stale_.assign(k_, 1);
     factor_.assign(k_, 1.0);
@@ -80,7 +82,7 @@ class Network {
           } catch (const InputError&) {
           }
         }
-        nodes_[idx(r, j)] = v;
+        set_node(idx(r, j), v);
       }
     }
     gain_ = p.gain_a + p.gain_b * n_;
@@ -93,9 +95,9 @@ class Network {
   // `stop` expired during the epoch (checked every kStopCheckEvery presentations: an epoch costs
   // O(n k m) = O(2.5 n^2) node distances, 25 s at n = 10^5, so between epochs is too coarse).
   std::optional<double> epoch(const StopCondition& stop) {
-    ++epoch_;
     double error = 0;
     refresh_all();  // both schedules start an epoch from fresh lengths
+    std::fill(inhibit_.begin(), inhibit_.end(), 0.0);
     for (int r = 0; r < k_; ++r) error = std::max(error, present_anchors(r));
     // The other cities in a fresh random permutation (Fisher–Yates on mt19937_64: portable).
     perm_.resize(n_);
@@ -109,7 +111,7 @@ class Network {
       const int r = g / m_, j = g % m_;
       associate(g, c, r);
       const int moved = adapt(r, j, c);
-      stamp_[g] = epoch_;
+      inhibit_[g] = INFINITY;
       if (P_.refresh == RingRefresh::PerPresentation) refresh_after(r, j, moved);
     }
     gain_ *= (1.0 - P_.alpha);
@@ -176,7 +178,7 @@ class Network {
   // Adapts node j of ring r and its neighbourhood towards anchor city c and inhibits node j.
   void pull_anchor(int r, int j, int c) {
     const int moved = adapt(r, j, c);
-    stamp_[idx(r, j)] = epoch_;
+    inhibit_[idx(r, j)] = INFINITY;
     if (P_.refresh == RingRefresh::PerPresentation) refresh_after(r, j, moved);
   }
 
@@ -205,24 +207,31 @@ class Network {
       return Key{d * factor_[g / m_], d, g};
     };
     const size_t M = nodes_.size();
-    lb_.resize(M);
-    // Pass 1: Euclidean lower keys (squared) and the node of least lower key (lexicographic,
-    // first index on ties), the running minimum kept in locals instead of re-read from lb_.
-    size_t first = M;
-    double min_s = INFINITY, min_e = INFINITY;
+    s2_.resize(M);
+    e2_.resize(M);
+    // Pass 1: Euclidean lower keys, squared (e2 = |c, v|^2, s2 = e2 factor^2; +inf for inhibited
+    // nodes: adding inhibit_ = 0 leaves the product as it is). Branch-free over flat coordinate
+    // arrays, so the compiler vectorises it.
     for (int r = 0; r < k_; ++r) {
       const double f2 = factor_[r] * factor_[r];
       const size_t g0 = idx(r, 0), g1 = g0 + m_;
       for (size_t g = g0; g < g1; ++g) {
-        if (stamp_[g] == epoch_) continue;
-        const double dx = nodes_[g].p.x - pc.x, dy = nodes_[g].p.y - pc.y;
-        const double e2 = dx * dx + dy * dy, s2 = e2 * f2;
-        lb_[g] = {s2, e2};
-        if (first == M || s2 < min_s || (s2 == min_s && e2 < min_e)) {
-          first = g;
-          min_s = s2;
-          min_e = e2;
-        }
+        const double dx = xs_[g] - pc.x, dy = ys_[g] - pc.y;
+        const double e2 = dx * dx + dy * dy;
+        e2_[g] = e2;
+        s2_[g] = e2 * f2 + inhibit_[g];
+      }
+    }
+    // The node of least lower key (s2, then e2, then index) among the non-inhibited ones. The
+    // branch is rarely taken once a finite key is found (inhibited keys are +inf).
+    size_t first = M;
+    double min_s = INFINITY, min_e = INFINITY;
+    for (size_t g = 0; g < M; ++g) {
+      const double s2 = s2_[g];
+      if (s2 <= min_s && inhibit_[g] == 0.0 && (first == M || s2 < min_s || e2_[g] < min_e)) {
+        first = g;
+        min_s = s2;
+        min_e = e2_[g];
       }
     }
     // Pass 2: candidates whose lower key does not exceed the best exact key, cheapest first.
@@ -230,14 +239,19 @@ class Network {
     cand_.clear();
     const double bs2 = best.score * best.score, bd2 = best.dist * best.dist;
     for (size_t g = 0; g < M; ++g) {
-      if (stamp_[g] == epoch_ || g == first) continue;
-      if (lb_[g].first < bs2 || (lb_[g].first == bs2 && lb_[g].second <= bd2)) cand_.push_back(g);
+      if (s2_[g] < bs2 || (s2_[g] == bs2 && e2_[g] <= bd2))
+        if (g != first && inhibit_[g] == 0.0) cand_.push_back(g);
     }
-    std::sort(cand_.begin(), cand_.end(), [&](size_t a, size_t b) { return lb_[a] < lb_[b] || (lb_[a] == lb_[b] && a < b); });
-    for (size_t g : cand_) {
+    auto lower = [&](size_t a, size_t b) {
+      if (s2_[a] != s2_[b]) return s2_[a] < s2_[b];
+      if (e2_[a] != e2_[b]) return e2_[a] < e2_[b];
+      return a < b;
+    };
+    std::sort(cand_.begin(), cand_.end(), lower);
+    for (size_t h : cand_) {
       const double s2 = best.score * best.score, d2 = best.dist * best.dist;
-      if (lb_[g].first > s2 || (lb_[g].first == s2 && lb_[g].second > d2)) break;
-      const Key kx = exact(g);
+      if (s2_[h] > s2 || (s2_[h] == s2 && e2_[h] > d2)) break;
+      const Key kx = exact(h);
       if (kx < best) best = kx;
     }
     return {static_cast<int>(best.g), best.dist};
@@ -263,22 +277,30 @@ class Network {
       moved = d;
       const double t = P_.mu * f;
       if (d == 0) {
-        nodes_[idx(r, j)] = o_.move_toward_city(nodes_[idx(r, j)], c, t);
+        move(idx(r, j), c, t);
         continue;
       }
       if (chain(r)) {
         // Chain neighbours j + d and j - d that exist (no wrap).
-        if (j + d < m_) nodes_[idx(r, j + d)] = o_.move_toward_city(nodes_[idx(r, j + d)], c, t);
-        if (j - d >= 0) nodes_[idx(r, j - d)] = o_.move_toward_city(nodes_[idx(r, j - d)], c, t);
+        if (j + d < m_) move(idx(r, j + d), c, t);
+        if (j - d >= 0) move(idx(r, j - d), c, t);
         continue;
       }
       // Ring neighbours j + d and j - d (d < m: one wrap at most, no division).
       const int a = j + d >= m_ ? j + d - m_ : j + d, b = j - d < 0 ? j - d + m_ : j - d;
-      nodes_[idx(r, a)] = o_.move_toward_city(nodes_[idx(r, a)], c, t);
-      if (b != a) nodes_[idx(r, b)] = o_.move_toward_city(nodes_[idx(r, b)], c, t);
+      move(idx(r, a), c, t);
+      if (b != a) move(idx(r, b), c, t);
     }
     return moved;
   }
+
+  // Node g's position, mirrored in the flat coordinate arrays of the winner search.
+  void set_node(size_t g, const Node& v) {
+    nodes_[g] = v;
+    xs_[g] = v.p.x;
+    ys_[g] = v.p.y;
+  }
+  void move(size_t g, int c, double t) { set_node(g, o_.move_toward_city(nodes_[g], c, t)); }
 
   // §5 (SOM-cc): a node keeps its city until it wins another one; a city keeps its node until
   // another node wins it. A closed ring's start (the paper's depot) has one winner per ring.
@@ -392,8 +414,8 @@ class Network {
   std::mt19937_64 rng_;
   std::vector<Node> nodes_;
   std::vector<int> node_city_, city_node_, depot_node_;
-  std::vector<unsigned> stamp_;
-  unsigned epoch_ = 0;
+  std::vector<double> inhibit_;  // +inf: node inhibited for this epoch (won a city), else 0
+  std::vector<double> xs_, ys_;  // nodes_' coordinates, flat (winner search)
   std::vector<double> ring_len_;
   std::vector<char> stale_;  // SOM-cc: ring r's node_city_ changed since ring_len_[r] was computed
   std::vector<double> factor_;
@@ -402,7 +424,7 @@ class Network {
   double f_gain_ = -1;
   double gain_ = 0;
   std::vector<int> perm_;
-  std::vector<std::pair<double, double>> lb_;
+  std::vector<double> s2_, e2_;  // winner search: squared lower keys and Euclidean distances
   std::vector<size_t> cand_;
 };
 
