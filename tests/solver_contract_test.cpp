@@ -96,7 +96,7 @@ TEST_P(SolverContract, AsksNodeQueriesExactlyWhenItSaysSo) {
   for (const nlohmann::json& given : cases) {
     SCOPED_TRACE(given.dump());
     const solvers::ParamValues values = solvers::resolve_params(info, given);
-    const bool declared = info.node_queries && info.node_queries(values, pr.goal_count());
+    const bool declared = info.asks_node_queries(values, pr.goal_count());
     EXPECT_EQ(declared, solvers::any_node_queries({{info.name, given}}, pr.goal_count()));
     const CountingOracle counting(pr.oracle());
     const solvers::StopCondition stop;

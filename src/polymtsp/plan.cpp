@@ -49,7 +49,7 @@ Plan plan(const Problem& pr, const PlanRequest& rq) {
   // A problem built without node queries (ProblemOptions::node_queries) on a large map keeps no
   // vertex values: a SOM run would answer exactly but re-sum a predecessor chain per vertex read.
   const auto* geo = dynamic_cast<const paths::GeodesicOracle*>(&pr.oracle());
-  if (geo && geo->layout() == paths::FieldLayout::Paths && solver.node_queries && solver.node_queries(values, pr.goal_count()))
+  if (geo && geo->layout() == paths::FieldLayout::Paths && solver.asks_node_queries(values, pr.goal_count()))
     throw InputError(
         fmt::format("solver {} asks node queries, but the problem was built without them "
                     "(ProblemOptions::node_queries answered false for {} goals)",

@@ -28,7 +28,7 @@ bool always_node_queries(const ParamValues&, int) { return true; }
 bool any_node_queries(const std::vector<std::pair<std::string, nlohmann::json>>& runs, int goals) {
   return std::any_of(runs.begin(), runs.end(), [&](const auto& run) {
     const SolverInfo& s = find_solver(run.first);
-    return s.node_queries && s.node_queries(resolve_params(s, run.second), goals);
+    return s.asks_node_queries(resolve_params(s, run.second), goals);
   });
 }
 

@@ -99,6 +99,8 @@ struct SolverInfo {
   /// whether any of them does (ProblemOptions::node_queries), so large maps keep only the fields
   /// those solvers read.
   std::function<bool(const ParamValues&, int goals)> node_queries;
+  /// node_queries(values, goals), false when it is empty: the one reading of that field.
+  bool asks_node_queries(const ParamValues& values, int goals) const { return node_queries && node_queries(values, goals); }
 };
 
 /// Always asks node queries (the SOM family's SolverInfo::node_queries).
