@@ -2,11 +2,13 @@
 
 #include <cairo.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <openssl/evp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 
 #include "polymtsp/geometry/error.hpp"
 #include "polymtsp/grid/lattice.hpp"
@@ -83,9 +85,20 @@ std::vector<Point> ring_from_json(const json& j, const std::string& where, const
   return ring;
 }
 
+// A key this reader does not know is refused, not skipped: a misspelt or newer field would
+// otherwise be silently ignored.
+// `what`: the object's name in the message ("" for the document itself).
+void check_keys(const json& obj, std::initializer_list<const char*> known, const std::string& what, const std::string& source) {
+  for (auto it = obj.begin(); it != obj.end(); ++it)
+    if (std::none_of(known.begin(), known.end(), [&](const char* k) { return it.key() == k; }))
+      throw InputError(fmt::format("{}: {}unknown key \"{}\" (known: {})", source, what.empty() ? "" : what + " has ", it.key(),
+                                   fmt::join(known, ", ")));
+}
+
 Frame frame_from_json(const json& e, size_t i, const std::string& source) {
   const std::string where = fmt::format("epochs[{}].", i);
   if (!e.is_object()) throw InputError(fmt::format("{}: epochs[{}] must be an object, got {}", source, i, describe(e)));
+  check_keys(e, {"epoch", "gain", "error", "rings"}, fmt::format("epochs[{}]", i), source);
   Frame f;
   const auto ep = e.find("epoch");
   if (ep == e.end() || !ep->is_number_integer() || ep->get<int64_t>() < 0 || ep->get<int64_t>() > INT32_MAX)
@@ -479,6 +492,7 @@ Frames frames_from_json(const std::string& text, const std::string& source) {
   if (doc.value("version", json()) != kFramesVersion)
     throw InputError(fmt::format("{}: version must be {}, got {}", source, kFramesVersion,
                                  doc.contains("version") ? describe(doc["version"]) : "nothing"));
+  check_keys(doc, {"format", "version", "epochs"}, "", source);
   const auto epochs = doc.find("epochs");
   if (epochs == doc.end() || !epochs->is_array() || epochs->empty())
     throw InputError(
