@@ -18,6 +18,7 @@
 #include <variant>
 #include <vector>
 
+#include "polymtsp/paths/geodesic_oracle.hpp"
 #include "polymtsp/polymtsp.hpp"
 #include "polymtsp/problem/problem_input.hpp"
 
@@ -70,9 +71,43 @@ py::object from_json(const nlohmann::json& j) { return py::module_::import("json
 // ProblemOptions from the keyword arguments every Problem constructor shares. `depot`: None
 // (the input's default), "center", "X,Y" or "city:I" (problem::parse_depot), an (x, y) pair
 // (map units) or an int (an input city, 0-based).
+// `solvers`: None, or the solvers the problem will be planned with, each a name or a (name,
+// params) pair: the problem then asks ProblemOptions::node_queries of exactly those runs.
+std::vector<std::pair<std::string, nlohmann::json>> solver_runs(const py::object& solvers) {
+  if (py::isinstance<py::str>(solvers) || !py::isinstance<py::sequence>(solvers))
+    throw polymtsp::InputError("solvers", "must be a list of solver names or (name, params) pairs");
+  std::vector<std::pair<std::string, nlohmann::json>> runs;
+  size_t i = 0;
+  for (const py::handle item : solvers) {
+    const std::string field = "solvers[" + std::to_string(i++) + "]";
+    std::pair<std::string, nlohmann::json> run{"", nlohmann::json::object()};
+    if (py::isinstance<py::str>(item)) {
+      run.first = item.cast<std::string>();
+    } else if (py::isinstance<py::tuple>(item) && py::len(item) == 2 && py::isinstance<py::str>(item[py::int_(0)]) &&
+               py::isinstance<py::dict>(item[py::int_(1)])) {
+      run.first = item[py::int_(0)].cast<std::string>();
+      run.second = to_json(item[py::int_(1)]);
+    } else {
+      throw polymtsp::InputError(field, "must be a solver name or a (name, params dict) pair");
+    }
+    // Unknown names and bad parameters are refused now, naming the entry, not at the first plan.
+    try {
+      polymtsp::solvers::resolve_params(polymtsp::solvers::find_solver(run.first), run.second);
+    } catch (const polymtsp::InputError& e) {
+      throw polymtsp::InputError(field + ": " + e.what());
+    }
+    runs.push_back(std::move(run));
+  }
+  return runs;
+}
+
 polymtsp::ProblemOptions problem_options(std::optional<double> robot_radius, std::optional<double> scale, const py::object& depot,
-                                         int threads, const py::object& fleet) {
+                                         int threads, const py::object& fleet, const py::object& solvers = py::none()) {
   polymtsp::ProblemOptions opt;
+  if (!solvers.is_none()) {
+    auto runs = solver_runs(solvers);
+    opt.node_queries = [runs = std::move(runs)](int goals) { return polymtsp::solvers::any_node_queries(runs, goals); };
+  }
   // The fleet as fleet.json states it (docs/FLEET.md): a dict, checked by the library's parser.
   if (!fleet.is_none()) {
     if (!py::isinstance<py::dict>(fleet))
@@ -236,33 +271,39 @@ void bind_problem(py::module_& m) {
       .def_static(
           "from_file",
           [](const std::string& path, std::optional<double> robot_radius, std::optional<double> scale, const py::object& depot,
-             std::optional<std::string> cities, int threads, const py::object& fleet) {
-            const auto opt = problem_options(robot_radius, scale, depot, threads, fleet);
+             std::optional<std::string> cities, int threads, const py::object& fleet, const py::object& solvers) {
+            const auto opt = problem_options(robot_radius, scale, depot, threads, fleet, solvers);
             return build_problem([&] { return polymtsp::io::load_problem(path, opt, cities); });
           },
           py::arg("path"), py::kw_only(), py::arg("robot_radius") = py::none(), py::arg("scale") = py::none(),
           py::arg("depot") = py::none(), py::arg("cities") = py::none(), py::arg("threads") = 0, py::arg("fleet") = py::none(),
+          py::arg("solvers") = py::none(),
           "Reads a map or instance file (any format `polymtsp solve` reads) and builds its Problem.\n\n"
           "robot_radius: world units (>= 0), default the file's ROBOT_RADIUS or 0; scale: world units per map unit\n"
           "(> 0), default the file's; depot: None, 'center', 'X,Y', 'city:I', an (x, y) pair or an input city index;\n"
           "cities: a separate city file; threads: preprocessing threads (0 = all cores); fleet: a dict in the form\n"
-          "of fleet.json (docs/FLEET.md: per robot start, end 'start'|'open'|[x, y], max_length, speed, name).\n"
+          "of fleet.json (docs/FLEET.md: per robot start, end 'start'|'open'|[x, y], max_length, speed, name);\n"
+          "solvers: None (any solver), or the solvers you will plan with, each a name or a (name, params) pair:\n"
+          "when none of them asks the SOM's node queries (e.g. ['hgs'] above 500 goals, ['genius-fast']), a map\n"
+          "whose exact distance fields pass 1 GiB keeps half the memory (field_layout 'paths'); a SOM plan on\n"
+          "such a problem is then refused.\n"
           "Raises ValueError with the library's message for bad input.")
       .def_static(
           "from_polygon",
           [](const py::object& border, const py::object& holes, const py::object& cities, std::optional<double> robot_radius,
-             std::optional<double> scale, const py::object& depot, int threads, const py::object& fleet) {
+             std::optional<double> scale, const py::object& depot, int threads, const py::object& fleet,
+             const py::object& solvers) {
             const std::vector<Point> b = to_points(border, "border");
             std::vector<std::vector<Point>> h;
             size_t i = 0;
             for (const py::handle hole : holes) h.push_back(to_points(hole, "holes[" + std::to_string(i++) + "]"));
             const std::vector<Point> c = to_points(cities, "cities");
-            const auto opt = problem_options(robot_radius, scale, depot, threads, fleet);
+            const auto opt = problem_options(robot_radius, scale, depot, threads, fleet, solvers);
             return build_problem([&] { return polymtsp::Problem::from_polygon(b, h, c, opt); });
           },
           py::arg("border"), py::arg("holes") = py::list(), py::arg("cities") = py::list(), py::kw_only(),
           py::arg("robot_radius") = py::none(), py::arg("scale") = py::none(), py::arg("depot") = py::none(),
-          py::arg("threads") = 0, py::arg("fleet") = py::none(),
+          py::arg("threads") = 0, py::arg("fleet") = py::none(), py::arg("solvers") = py::none(),
           "A map in memory: border the outer ring, holes the obstacles, cities the goals, each a list of (x, y)\n"
           "pairs or an (N, 2) numpy array in map units (rings closed implicitly, any orientation). Options as\n"
           "from_file; the default depot is the center depot (paper section 6).")
@@ -294,6 +335,24 @@ void bind_problem(py::module_& m) {
           [](const polymtsp::Problem& p) { return p.depot_is_input_city() ? py::cast(p.depot_input_index()) : py::none(); },
           "input index of the depot city, or None when the depot is an added point")
       .def_property_readonly("preprocessing_seconds", &polymtsp::Problem::preprocessing_seconds)
+      .def_property_readonly(
+          "field_layout",
+          [](const polymtsp::Problem& p) -> py::object {
+            const auto* geo = dynamic_cast<const polymtsp::paths::GeodesicOracle*>(&p.oracle());
+            if (!geo) return py::none();
+            switch (geo->layout()) {
+              case polymtsp::paths::FieldLayout::Exact:
+                return py::str("exact");
+              case polymtsp::paths::FieldLayout::Compact:
+                return py::str("compact");
+              case polymtsp::paths::FieldLayout::Paths:
+                return py::str("paths");
+            }
+            return py::none();
+          },
+          "how the distance fields are stored: 'exact' (doubles), 'compact' (float vertex values, exact city\n"
+          "distances; above 1 GiB of exact fields), 'paths' (no vertex values: the problem was built with solvers\n"
+          "that ask no node queries); None for a Euclidean instance (docs/PERFORMANCE.md)")
       .def("__repr__", [](const polymtsp::Problem& p) {
         return "<polymtsp.Problem '" + p.name() + "': " + std::to_string(p.input_cities().size()) + " cities, " +
                (p.has_map() ? "map" : "euclidean") + ">";

@@ -22,6 +22,7 @@ class Problem:
         cities: Optional[str] = None,
         threads: int = 0,
         fleet: Optional[dict[str, Any]] = None,
+        solvers: Optional[Sequence[Union[str, Tuple[str, dict[str, Any]]]]] = None,
     ) -> Problem: ...
     @staticmethod
     def from_polygon(
@@ -34,6 +35,7 @@ class Problem:
         depot: _Depot = None,
         threads: int = 0,
         fleet: Optional[dict[str, Any]] = None,
+        solvers: Optional[Sequence[Union[str, Tuple[str, dict[str, Any]]]]] = None,
     ) -> Problem: ...
     @staticmethod
     def from_points(
@@ -56,6 +58,9 @@ class Problem:
     def depot_city(self) -> Optional[int]: ...
     @property
     def preprocessing_seconds(self) -> float: ...
+    @property
+    def field_layout(self) -> Optional[str]:
+        """'exact', 'compact' or 'paths' (no vertex values); None for a Euclidean instance."""
 
 class Tour:
     @property

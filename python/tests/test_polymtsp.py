@@ -163,6 +163,26 @@ def test_bad_problems_raise_value_error(tmp_path):
         polymtsp.sense(TWO_ROOMS, range=0)
 
 
+def test_solvers_choose_the_field_layout():
+    # On a small map the fields are exact whatever the solvers (the 'paths' layout starts above 1 GiB
+    # of exact fields); the declared solvers are checked now and the problem plans with any solver.
+    pr = polymtsp.Problem.from_polygon(BORDER, [HOLE], GOALS, solvers=["hgs", ("som-cc", {"epochs": 10})])
+    assert pr.field_layout == "exact"
+    assert polymtsp.Problem.from_points(GOALS).field_layout is None
+    want = polymtsp.plan(polymtsp.Problem.from_polygon(BORDER, [HOLE], GOALS), 2, solver="som-cc", seed=3)
+    assert polymtsp.plan(pr, 2, solver="som-cc", seed=3).to_json() == want.to_json()
+    bad = [
+        ("hgs", r"^solvers must be a list of solver names or \(name, params\) pairs$"),
+        (["nope"], r"^solvers\[0\]: unknown solver 'nope' \(available: "),
+        (["hgs", ("hgs", {"iterations": -1})], r"^solvers\[1\]: solver parameter iterations must be an integer in \[0, "),
+        ([3], r"^solvers\[0\] must be a solver name or a \(name, params dict\) pair$"),
+        ([("hgs",)], r"^solvers\[0\] must be a solver name or a \(name, params dict\) pair$"),
+    ]
+    for solvers, message in bad:
+        with pytest.raises(ValueError, match=message):
+            polymtsp.Problem.from_file(WAREHOUSE, solvers=solvers)
+
+
 def _long_problem():
     # 400 random goals and GENIUS with a huge tabu budget: minutes of work without a limit.
     pts = np.random.default_rng(11).uniform(0, 1000, (400, 2))
