@@ -564,3 +564,46 @@ TEST(Runner, FleetRunsRecordMaxTimeAndFeasibility) {
   }
   EXPECT_EQ(pb::write_report(ro).malformed_lines, 1);
 }
+
+// Folders merged by bench-report must agree on what each problem is: a run of another suite that
+// reuses a problem name with other cities, another set, fleet or best-known value is refused,
+// naming the problem, the field, both values and both runs (it would be mixed into one row).
+TEST(Report, RefusesRunsThatDisagreeOnTheirProblem) {
+  TempDir t("report_disagree");
+  const auto s = parse(R"({"problems": [{"name": "v", "map": "data/random40.txt"}], "k": [2], "solvers": ["genius-fast"]})");
+  ASSERT_EQ(run(s, t.path / "a").invalid, 0);
+  const json line = run_lines(t.path / "a").at("v|genius-fast|2|0");
+  pb::ReportOptions ro;
+  ro.dirs = {(t.path / "a").string(), (t.path / "b").string()};
+  ro.out = (t.path / "report").string();
+  ro.pictures = false;
+  spit(t.path / "b" / "runs.jsonl", "");
+  EXPECT_EQ(pb::write_report(ro).runs, 1);  // an empty second folder merges
+  ro.out = (t.path / "refused").string();
+  struct Case {
+    const char* field;
+    json value;
+    std::string shown;
+  };
+  const std::vector<Case> cases = {
+      {"n", 41, "41"},
+      {"set", "big", "'big'"},
+      {"best_known", 100.5, "100.5"},
+      {"fleet", json::parse(R"({"robots": [{"start": [0, 0]}]})"), R"({"robots":[{"start":[0,0]}]})"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.field);
+    json other = line;
+    other["key"] = "v|genius-fast|2|1";
+    other["trial"] = 1;
+    other[c.field] = c.value;
+    spit(t.path / "b" / "runs.jsonl", other.dump() + "\n");
+    const std::string was = std::string(c.field) == "set" ? "''" : (line.contains(c.field) ? line[c.field].dump() : "none");
+    EXPECT_EQ(
+        error_of([&] { pb::write_report(ro); }),
+        fmt::format("runs of problem 'v' disagree on {}: {} in run v|genius-fast|2|0, {} in run v|genius-fast|2|1 (folders of "
+                    "different suites merged?)",
+                    c.field, was, c.shown));
+  }
+  EXPECT_FALSE(fs::exists(t.path / "refused"));  // refused before the report folder is made
+}

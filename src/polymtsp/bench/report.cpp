@@ -169,7 +169,32 @@ struct Groups {
   }
 };
 
+// Runs that share a problem name must describe the same problem: the tables, the best-known
+// column and the time-to-target reference read one run per problem (and k) for it. Folders of
+// different suites that reuse a name would otherwise be merged silently.
+void check_same_problem(const std::vector<Run>& runs) {
+  std::map<std::string, const Run*> first;                    // problem -> its first run
+  std::map<std::pair<std::string, int>, const Run*> first_k;  // (problem, k) -> its first run
+  auto refuse = [](const Run& a, const Run& b, const char* field, const std::string& va, const std::string& vb) {
+    throw InputError(
+        fmt::format("runs of problem '{}' disagree on {}: {} in run {}, {} in run {} (folders of different "
+                    "suites merged?)",
+                    a.problem, field, va, a.key, vb, b.key));
+  };
+  auto text = [](const nlohmann::json& j, const char* key) { return j.contains(key) ? j[key].dump() : std::string("none"); };
+  for (const auto& r : runs) {
+    const Run*& a = first.try_emplace(r.problem, &r).first->second;
+    if (a->n != r.n) refuse(*a, r, "n", std::to_string(a->n), std::to_string(r.n));
+    if (a->set != r.set) refuse(*a, r, "set", "'" + a->set + "'", "'" + r.set + "'");
+    if (text(a->j, "fleet") != text(r.j, "fleet")) refuse(*a, r, "fleet", text(a->j, "fleet"), text(r.j, "fleet"));
+    const Run*& b = first_k.try_emplace({r.problem, r.k}, &r).first->second;
+    if (text(b->j, "best_known") != text(r.j, "best_known"))
+      refuse(*b, r, "best_known", text(b->j, "best_known"), text(r.j, "best_known"));
+  }
+}
+
 Groups group_runs(const std::vector<Run>& runs, ReportSummary& sum) {
+  check_same_problem(runs);
   Groups g;
   for (const auto& r : runs) {
     if (std::find(g.problems.begin(), g.problems.end(), r.problem) == g.problems.end()) g.problems.push_back(r.problem);
@@ -573,9 +598,9 @@ ReportSummary write_report(const ReportOptions& opt) {
   ReportSummary sum;
   const RunSet rs = read_runs(opt.dirs, sum);
   if (rs.runs.empty()) throw InputError("no runs found in the given folders");
+  const Groups g = group_runs(rs.runs, sum);  // may refuse the runs: before the folder is made
   const fs::path out(opt.out);
   fs::create_directories(out);
-  const Groups g = group_runs(rs.runs, sum);
   std::string md = report_header(sum, rs);
   std::string csv = "problem,set,n,k,solver,trials,L_REF,mean_L,best_L,PDM,PDB,mean_CQ,mean_CE,mean_T\n";
   per_problem_tables(g, md, csv);
