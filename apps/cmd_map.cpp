@@ -182,6 +182,7 @@ int cmd_distances(const std::string& path, bool csv, const CommonOptions& co) {
   // Cities in input order, no depot: take city 0 as the depot so no extra city is added.
   po.depot = problem::DepotRule::InputCity;
   po.depot_city = 0;
+  po.node_queries = [](int) { return false; };  // city distances only: huge maps keep no vertex values
   const problem::Problem pr = io::problem_from_file(std::move(file), po, co.cities);
   const int n = static_cast<int>(pr.input_cities().size());
   std::string out;
