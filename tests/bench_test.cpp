@@ -605,5 +605,22 @@ TEST(Report, RefusesRunsThatDisagreeOnTheirProblem) {
                     "different suites merged?)",
                     c.field, was, c.shown));
   }
+  // A run key names no suite, so the other suite's run may repeat the key: still refused.
+  json same_key = line;
+  same_key["n"] = 41;
+  spit(t.path / "b" / "runs.jsonl", same_key.dump() + "\n");
+  EXPECT_EQ(error_of([&] { pb::write_report(ro); }),
+            fmt::format("runs of problem 'v' disagree on n: {} in run v|genius-fast|2|0, 41 in run v|genius-fast|2|0 (folders of "
+                        "different suites merged?)",
+                        line["n"].dump()));
   EXPECT_FALSE(fs::exists(t.path / "refused"));  // refused before the report folder is made
+  // Values compare as numbers: a best-known 100 and 100.0 agree.
+  json a100 = line, b100 = line;
+  a100["best_known"] = 100;
+  b100["best_known"] = 100.0;
+  b100["key"] = "v|genius-fast|2|1";
+  b100["trial"] = 1;
+  spit(t.path / "a" / "runs.jsonl", a100.dump() + "\n");
+  spit(t.path / "b" / "runs.jsonl", b100.dump() + "\n");
+  EXPECT_EQ(pb::write_report(ro).runs, 2);
 }

@@ -162,11 +162,41 @@ TEST(Locator, LocateFromAgreesWithLocate) {
         const bool in_from = point_in_convex(pts.data(), static_cast<int>(pts.size()), p) != PointInConvex::Outside;
         const int got = env.locator().locate_from(from, p);
         ASSERT_EQ(got, in_from ? from : want) << "p = (" << p.x << ", " << p.y << "), from " << from;
-        walked += !in_from && got >= 0;
+        // The walk alone answers the same or gives up (-1), never another cell.
+        const int w = env.locator().walk(from, p);
+        ASSERT_TRUE(w == -1 || w == got) << "walk answered " << w;
+        walked += !in_from && w >= 0;
       }
     }
   }
-  EXPECT_GT(walked, 1000);  // points outside the start cell (walked to, or located) were asked
+  EXPECT_GT(walked, 1000);  // the walk itself found many cells other than the start
+}
+
+// The walk reaches a cell from its edge neighbours (the centroid of a convex cell is strictly
+// inside it, one edge away) nearly always, and never answers another cell.
+TEST(Locator, WalkFindsTheNeighbourCells) {
+  int pairs = 0, found = 0;
+  for (uint64_t seed = 1; seed <= 30; ++seed) {
+    SCOPED_TRACE(seed);
+    const Environment env(polymtsp::testing::random_domain(seed, 5));
+    const auto& P = env.partition();
+    for (int c = 0; c < P.cell_count(); ++c) {
+      Point g{0, 0};
+      const auto pts = P.cell_points(c);
+      for (const Point& q : pts) g = {g.x + q.x / pts.size(), g.y + q.y / pts.size()};
+      ASSERT_EQ(point_in_convex(pts.data(), static_cast<int>(pts.size()), g), PointInConvex::Inside);
+      for (const int nb : P.cell(c).neighbors) {
+        if (nb < 0) continue;
+        const int w = env.locator().walk(nb, g);
+        ASSERT_TRUE(w == c || w == -1) << "from " << nb << " to cell " << c << ": walk answered " << w;
+        ++pairs;
+        found += w == c;
+      }
+    }
+  }
+  // 4184 of 4278 here: a visibility walk steps across the first edge the point lies beyond, which
+  // can lead away (around an obstacle, or into a cycle); locate_from then asks the grid.
+  EXPECT_GE(found, 0.95 * pairs) << found << " of " << pairs;
 }
 
 // Every vertex of the partition lies in some (closed) cell, so the locator must find one for each,

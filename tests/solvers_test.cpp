@@ -107,6 +107,20 @@ TEST(Som, BadInputIsRejected) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "SOM parameter mu = 1.5 is outside its limits (0, 1]");
   }
+  // Too few nodes for every goal and anchor to win one per epoch (the epoch would run out of
+  // nodes to select): refused up front.
+  p = {};
+  p.nodes_per_city = 0.5;
+  try {
+    solvers::som::solve(pr.oracle(), 2, 1.0, 10.0, p, solvers::StopCondition(), 1);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "SOM parameter nodes_per_city = 0.5 gives 3 nodes per ring, 6 in all: fewer than the 7 winners of an epoch (5 "
+                 "goals and 2 start/end anchors)");
+  }
+  p.nodes_per_city = 1.4;  // m = 4 per ring, 8 nodes: enough for 5 goals and 1 anchor per closed ring
+  EXPECT_NO_THROW(solvers::som::solve(pr.oracle(), 2, 1.0, 10.0, p, solvers::StopCondition(), 1));
 }
 
 TEST(Validator, CatchesEveryDefect) {

@@ -52,7 +52,7 @@ Plan plan(const Problem& pr, const PlanRequest& rq) {
   if (geo && geo->layout() == paths::FieldLayout::Paths && solver.asks_node_queries(values, pr.goal_count()))
     throw InputError(
         fmt::format("solver {} asks node queries, but the problem was built without them "
-                    "(ProblemOptions::node_queries answered false for {} goals)",
+                    "(ProblemOptions::node_queries, in Python the solvers= of the Problem, answered false for {} goals)",
                     solver.name, pr.goal_count()));
   const int k = robots_of(pr, rq);
   Plan p;

@@ -100,6 +100,7 @@ std::optional<Run> parse_run(const std::string& line) {
 // report says about them: hosts, versions, and the completeness counts in `sum`.
 struct RunSet {
   std::vector<Run> runs;
+  std::vector<Run> repeats;  // lines of keys already read (not counted; checked by check_same_problem)
   std::set<std::string> hosts, versions;
 };
 
@@ -132,6 +133,7 @@ RunSet read_runs(const std::vector<std::string>& dirs, ReportSummary& sum) {
         r->trace = trace_from_json(r->j, fmt::format("{}:{}", f.string(), numbers[i]));
         if (!file_of.emplace(r->key, f.string()).second) {  // recorded twice: keep the first
           if (sum.duplicates++ == 0) sum.first_duplicate = fmt::format("{} in {} and {}", r->key, file_of[r->key], f.string());
+          rs.repeats.push_back(std::move(*r));
           continue;
         }
         rs.hosts.insert(r->j.value("host", "?"));
@@ -171,8 +173,10 @@ struct Groups {
 
 // Runs that share a problem name must describe the same problem: the tables, the best-known
 // column and the time-to-target reference read one run per problem (and k) for it. Folders of
-// different suites that reuse a name would otherwise be merged silently.
-void check_same_problem(const std::vector<Run>& runs) {
+// different suites that reuse a name would otherwise be merged silently, and a run key holds no
+// suite, so their runs may even share keys: the repeated lines are compared too. Values compare
+// as JSON (1 equals 1.0; a fleet as written in the suite).
+void check_same_problem(const RunSet& rs) {
   std::map<std::string, const Run*> first;                    // problem -> its first run
   std::map<std::pair<std::string, int>, const Run*> first_k;  // (problem, k) -> its first run
   auto refuse = [](const Run& a, const Run& b, const char* field, const std::string& va, const std::string& vb) {
@@ -181,20 +185,23 @@ void check_same_problem(const std::vector<Run>& runs) {
                     "suites merged?)",
                     a.problem, field, va, a.key, vb, b.key));
   };
-  auto text = [](const nlohmann::json& j, const char* key) { return j.contains(key) ? j[key].dump() : std::string("none"); };
-  for (const auto& r : runs) {
-    const Run*& a = first.try_emplace(r.problem, &r).first->second;
-    if (a->n != r.n) refuse(*a, r, "n", std::to_string(a->n), std::to_string(r.n));
-    if (a->set != r.set) refuse(*a, r, "set", "'" + a->set + "'", "'" + r.set + "'");
-    if (text(a->j, "fleet") != text(r.j, "fleet")) refuse(*a, r, "fleet", text(a->j, "fleet"), text(r.j, "fleet"));
-    const Run*& b = first_k.try_emplace({r.problem, r.k}, &r).first->second;
-    if (text(b->j, "best_known") != text(r.j, "best_known"))
-      refuse(*b, r, "best_known", text(b->j, "best_known"), text(r.j, "best_known"));
-  }
+  const nlohmann::json none;
+  auto field = [&](const Run& r, const char* key) -> const nlohmann::json& { return r.j.contains(key) ? r.j[key] : none; };
+  auto text = [](const nlohmann::json& v) { return v.is_null() ? std::string("none") : v.dump(); };
+  auto check = [&](const Run& r) {
+    const Run& a = *first.try_emplace(r.problem, &r).first->second;
+    if (a.n != r.n) refuse(a, r, "n", std::to_string(a.n), std::to_string(r.n));
+    if (a.set != r.set) refuse(a, r, "set", "'" + a.set + "'", "'" + r.set + "'");
+    if (field(a, "fleet") != field(r, "fleet")) refuse(a, r, "fleet", text(field(a, "fleet")), text(field(r, "fleet")));
+    const Run& b = *first_k.try_emplace({r.problem, r.k}, &r).first->second;
+    if (field(b, "best_known") != field(r, "best_known"))
+      refuse(b, r, "best_known", text(field(b, "best_known")), text(field(r, "best_known")));
+  };
+  for (const auto& r : rs.runs) check(r);
+  for (const auto& r : rs.repeats) check(r);
 }
 
 Groups group_runs(const std::vector<Run>& runs, ReportSummary& sum) {
-  check_same_problem(runs);
   Groups g;
   for (const auto& r : runs) {
     if (std::find(g.problems.begin(), g.problems.end(), r.problem) == g.problems.end()) g.problems.push_back(r.problem);
@@ -598,7 +605,8 @@ ReportSummary write_report(const ReportOptions& opt) {
   ReportSummary sum;
   const RunSet rs = read_runs(opt.dirs, sum);
   if (rs.runs.empty()) throw InputError("no runs found in the given folders");
-  const Groups g = group_runs(rs.runs, sum);  // may refuse the runs: before the folder is made
+  check_same_problem(rs);  // may refuse the runs: before the report folder is made
+  const Groups g = group_runs(rs.runs, sum);
   const fs::path out(opt.out);
   fs::create_directories(out);
   std::string md = report_header(sum, rs);

@@ -89,10 +89,15 @@ int CellLocator::locate(Point p) const {
 }
 
 int CellLocator::locate_from(int from, Point p) const {
+  const int c = walk(from, p);
+  return c >= 0 ? c : locate(p);
+}
+
+int CellLocator::walk(int from, Point p) const {
   // A visibility walk: step into the neighbour across the first edge that p is strictly beyond
   // (never straight back). It may cycle in a non-Delaunay partition, hence the step limit.
   int cur = from, prev = -1;
-  for (int step = 0; step <= kMaxWalk; ++step) {
+  for (int step = 0; step < kMaxWalk; ++step) {
     const auto pts = partition_->cell_points(cur);
     const auto& nbs = partition_->cell(cur).neighbors;
     const int n = static_cast<int>(pts.size());
@@ -119,7 +124,7 @@ int CellLocator::locate_from(int from, Point p) const {
     prev = cur;
     cur = next;
   }
-  return locate(p);
+  return -1;
 }
 
 }  // namespace polymtsp::mesh

@@ -22,6 +22,9 @@ class CellLocator {
   /// gives the same); locate(p) for the rest (p on an edge, behind an obstacle edge, a walk longer
   /// than kMaxWalk cells). For points that moved a little, e.g. SOM nodes (paper §4.3).
   int locate_from(int from, Point p) const;
+  /// The walk of locate_from alone: `from` when it holds p (closed), the cell holding p strictly
+  /// inside when the walk reaches it within kMaxWalk cells, else -1 (then locate_from asks locate).
+  int walk(int from, Point p) const;
   static constexpr int kMaxWalk = 32;
 
   int grid_width() const { return nx_; }

@@ -36,6 +36,25 @@ void check_params(const SomParams& p, int k, int n) {
   if (!(p.init_radius >= 0 && p.init_radius < 1)) bad("init_radius", p.init_radius, "[0, 1)");
 }
 
+// Nodes per ring m = 2.5 n / k (§6, nodes_per_city = 2.5), at least 3.
+int ring_nodes(const SomParams& p, int goals, int k) {
+  return std::max(3, static_cast<int>(std::ceil(p.nodes_per_city * goals / k)));
+}
+
+// Every goal and anchor needs its own winner in an epoch (inhibition, §4.2): k m nodes must cover
+// them, or an epoch would run out of nodes. (The paper's 2.5 n / k always does; a library caller's
+// nodes_per_city below 1 may not.)
+void check_ring_nodes(const SomParams& p, int goals, const std::vector<RobotSpec>& fleet) {
+  const int k = static_cast<int>(fleet.size()), m = ring_nodes(p, goals, k);
+  long long winners = goals;
+  for (const RobotSpec& rs : fleet) winners += !rs.closed() && !rs.open() ? 2 : 1;
+  if (static_cast<long long>(k) * m < winners)
+    throw InputError(
+        fmt::format("SOM parameter nodes_per_city = {} gives {} nodes per ring, {} in all: fewer than the {} winners "
+                    "of an epoch ({} goals and {} start/end anchors)",
+                    p.nodes_per_city, m, static_cast<long long>(k) * m, winners, goals, winners - goals));
+}
+
 // The fleet (issue 14) in the network: ring r is anchored at its robot's start, as the paper's
 // rings are at the depot (§4.2: each epoch, the ring's node nearest to the depot wins it and is
 // adapted towards it). A closed route keeps that ring. A route that is not closed is a chain of
@@ -50,7 +69,7 @@ class Network {
           uint64_t seed)
       : o_(o), P_(p), fleet_(fleet), k_(static_cast<int>(fleet.size())), n_(goals), scale_(scale), rng_(seed) {
     const int k = k_;
-    m_ = std::max(3, static_cast<int>(std::ceil(p.nodes_per_city * n_ / k)));
+    m_ = ring_nodes(p, n_, k);
     nodes_.resize(static_cast<size_t>(k_) * m_);
     node_city_.assign(nodes_.size(), -1);
     city_node_.assign(n_ + 1, -1);
@@ -234,6 +253,10 @@ class Network {
         min_e = e2_[g];
       }
     }
+    // Only NaN keys (a NaN ring factor) are skipped by that scan: take the first node left, as a
+    // scan without lower keys would (check_ring_nodes leaves a node for every presentation).
+    for (size_t g = 0; first == M && g < M; ++g)
+      if (inhibit_[g] == 0.0) first = g;
     // Pass 2: candidates whose lower key does not exceed the best exact key, cheapest first.
     Key best = exact(first);
     cand_.clear();
@@ -436,6 +459,7 @@ SolveResult solve(const Oracle& oracle, int k, double scale, double map_diagonal
   check_params(params, k, goals);
   const std::vector<RobotSpec> fleet = fleet_in.fleet ? *fleet_in.fleet : uniform_fleet(k);
   if (static_cast<int>(fleet.size()) != k) throw InputError(fmt::format("fleet has {} robots for k = {}", fleet.size(), k));
+  check_ring_nodes(params, goals, fleet);
   Network net(oracle, fleet, goals, scale, map_diagonal, params, seed);
   SolveResult res;
   res.status = SolveStatus::IterationLimit;
