@@ -182,9 +182,8 @@ void resolve_from_file(ProblemSpec& p, uint64_t base_seed, const std::string& wh
   }
 }
 
-void only_keys(const nlohmann::json& j, const std::set<std::string>& allowed, const std::string& where) {
-  for (auto it = j.begin(); it != j.end(); ++it)
-    if (!allowed.count(it.key())) throw InputError(fmt::format("{}: unknown key '{}'", where, it.key()));
+void only_keys(const nlohmann::json& j, std::initializer_list<const char*> allowed, const std::string& where) {
+  if (const auto key = unknown_key(j, allowed)) throw InputError(fmt::format("{}: unknown key '{}'", where, *key));
 }
 
 }  // namespace

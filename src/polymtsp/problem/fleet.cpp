@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "polymtsp/geometry/error.hpp"
+#include "polymtsp/problem/json_fields.hpp"
 
 namespace polymtsp::problem {
 
@@ -73,11 +74,9 @@ class RobotReader {
 
   Robot read(const nlohmann::json& j) const {
     if (!j.is_object()) fail("", "an object", j);
-    static const std::set<std::string> kKeys = {"name", "start", "end", "max_length", "speed"};
-    for (const auto& [key, value] : j.items())
-      if (!kKeys.count(key))
-        throw InputError(
-            located(source_, fmt::format("{} has unknown field \"{}\" (known: name, start, end, max_length, speed)", at_, key)));
+    if (const auto key = unknown_key(j, {"name", "start", "end", "max_length", "speed"}))
+      throw InputError(
+          located(source_, fmt::format("{} has unknown field \"{}\" (known: name, start, end, max_length, speed)", at_, *key)));
     Robot r;
     r.start_label = located(source_, at_ + ".start");
     r.end_label = located(source_, at_ + ".end");
@@ -139,8 +138,8 @@ Fleet fleet_from_json(const std::string& text, const std::string& source) {
     throw InputError(located(source, fmt::format("not valid JSON ({})", e.what())));
   }
   if (!j.is_object()) throw InputError(located(source, "the fleet must be a JSON object {\"robots\": [...]}"));
-  for (const auto& [key, value] : j.items())
-    if (key != "robots") throw InputError(located(source, fmt::format("unknown field \"{}\" (known: robots)", key)));
+  if (const auto key = unknown_key(j, {"robots"}))
+    throw InputError(located(source, fmt::format("unknown field \"{}\" (known: robots)", *key)));
   const auto it = j.find("robots");
   if (it == j.end()) throw InputError(located(source, "robots is missing"));
   if (!it->is_array() || it->empty())

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "polymtsp/geometry/error.hpp"
@@ -31,6 +32,12 @@ double json_number(const nlohmann::json& v, const std::string& what) {
   const double d = v.get<double>();  // int64/uint64 -> double is always defined (may round)
   if (!std::isfinite(d)) throw InputError(fmt::format("{} must be finite, got {}", what, v.dump()));
   return d;
+}
+
+std::optional<std::string> unknown_key(const nlohmann::json& obj, std::initializer_list<const char*> known) {
+  for (auto it = obj.begin(); it != obj.end(); ++it)
+    if (std::none_of(known.begin(), known.end(), [&](const char* k) { return it.key() == k; })) return it.key();
+  return std::nullopt;
 }
 
 }  // namespace polymtsp

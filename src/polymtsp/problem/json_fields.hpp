@@ -7,7 +7,9 @@
 // json_number, any finite number) inside the stated limits and otherwise throw InputError naming
 // the field.
 #include <cstdint>
+#include <initializer_list>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 namespace polymtsp {
@@ -21,5 +23,9 @@ uint64_t json_uint64(const nlohmann::json& v, const std::string& what);
 
 /// Any finite JSON number (integer or float).
 double json_number(const nlohmann::json& v, const std::string& what);
+
+/// The first key of object `obj` that is not in `known` (none when all are): readers refuse it,
+/// each in its own words, instead of ignoring a misspelt or newer field.
+std::optional<std::string> unknown_key(const nlohmann::json& obj, std::initializer_list<const char*> known);
 
 }  // namespace polymtsp

@@ -12,6 +12,7 @@
 
 #include "polymtsp/geometry/error.hpp"
 #include "polymtsp/grid/lattice.hpp"
+#include "polymtsp/problem/json_fields.hpp"
 #include "polymtsp/problem/plan_json.hpp"
 #include "polymtsp/viz/grid_image.hpp"
 #include "polymtsp/viz/render.hpp"
@@ -85,14 +86,12 @@ std::vector<Point> ring_from_json(const json& j, const std::string& where, const
   return ring;
 }
 
-// A key this reader does not know is refused, not skipped: a misspelt or newer field would
-// otherwise be silently ignored.
-// `what`: the object's name in the message ("" for the document itself).
+// A key this reader does not know is refused (unknown_key). `what`: the object's name in the
+// message ("" for the document itself).
 void check_keys(const json& obj, std::initializer_list<const char*> known, const std::string& what, const std::string& source) {
-  for (auto it = obj.begin(); it != obj.end(); ++it)
-    if (std::none_of(known.begin(), known.end(), [&](const char* k) { return it.key() == k; }))
-      throw InputError(fmt::format("{}: {}unknown key \"{}\" (known: {})", source, what.empty() ? "" : what + " has ", it.key(),
-                                   fmt::join(known, ", ")));
+  if (const auto key = unknown_key(obj, known))
+    throw InputError(fmt::format("{}: {}unknown key \"{}\" (known: {})", source, what.empty() ? "" : what + " has ", *key,
+                                 fmt::join(known, ", ")));
 }
 
 Frame frame_from_json(const json& e, size_t i, const std::string& source) {
