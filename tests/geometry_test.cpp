@@ -36,6 +36,24 @@ TEST(Predicates, OrientationMatchesExactIntegerArithmeticNearDegenerate) {
   EXPECT_GT(degenerate, 0);
 }
 
+TEST(Predicates, OrientationMatchesExactIntegerArithmeticOnSmallGrids) {
+  // Coordinates in [-4, 4] (and scaled by a power of two): most triples have a zero coordinate
+  // difference, a zero product or products of opposite signs, the cases the filter decides from
+  // its bound alone (orientation() has no separate branch for them).
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<long long> small(-4, 4);
+  int seen[3] = {0, 0, 0};
+  for (int i = 0; i < 200000; ++i) {
+    const long long ax = small(rng), ay = small(rng), bx = small(rng), by = small(rng), cx = small(rng), cy = small(rng);
+    const int want = exact_orient(ax, ay, bx, by, cx, cy);
+    const double s = std::ldexp(1.0, static_cast<int>(i % 61) - 30);
+    const Orientation got = orientation({ax * s, ay * s}, {bx * s, by * s}, {cx * s, cy * s});
+    ASSERT_EQ(static_cast<int>(got), want) << i;
+    ++seen[want + 1];
+  }
+  for (int n : seen) EXPECT_GT(n, 10000);
+}
+
 TEST(Predicates, ExactFallbackOnFractionalCoordinates) {
   // Coordinates i * 2^-30 are exact doubles; scaling by 2^30 turns the determinant into an integer one.
   std::mt19937_64 rng(9);
@@ -100,7 +118,8 @@ TEST(Domain, ValidationErrorsNameTheDefect) {
   EXPECT_EQ(error_of({{0, 0}, {10, 10}, {10, 0}, {0, 10}}, {}), "invalid map: border intersects itself");
   EXPECT_EQ(error_of({{0, 0}, {10, 0}, {10, 10}, {6, 10}, {6, -4}, {4, -4}, {4, 10}, {0, 10}}, {}),
             "invalid map: self-intersection at (4, 0) on border");
-  EXPECT_EQ(error_of(kSquare, {{{20, 20}, {22, 20}, {22, 22}}}), "invalid map: hole lies outside shell at (22, 22) on obstacle 1");
+  EXPECT_EQ(error_of(kSquare, {{{20, 20}, {22, 20}, {22, 22}}}),
+            "invalid map: hole lies outside shell at (22, 22) on obstacle 1");
   EXPECT_EQ(error_of(kSquare, {{{1, 1}, {9, 1}, {9, 9}, {1, 9}}, {{2, 2}, {3, 2}, {3, 3}}}),
             "invalid map: holes are nested at (3, 3) on obstacle 2");
   EXPECT_EQ(error_of(kSquare, {{{1, 1}, {5, 1}, {5, 5}, {1, 5}}, {{5, 5}, {8, 5}, {8, 8}}}),

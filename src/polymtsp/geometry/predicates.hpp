@@ -5,6 +5,7 @@
 // for the 2x2 determinant) decides almost every call; near-degenerate cases (common: SOM nodes
 // move along path segments, so they are collinear with map vertices) fall back to an exact
 // expansion-arithmetic evaluation.
+#include <cmath>
 #include <limits>
 
 #include "polymtsp/geometry/point.hpp"
@@ -20,26 +21,19 @@ Orientation orientation_exact(Point a, Point b, Point c);
 inline Orientation orientation(Point a, Point b, Point c) {
   // Shewchuk's orient2d filter: det = (b-a) x (c-a) evaluated as detleft - detright; the
   // bound (3 + 16 eps) eps * (|detleft| + |detright|) guarantees the sign of the rounded result.
+  // Written with one predictable test per outcome instead of Shewchuk's branches on the signs of
+  // detleft and detright, which mispredict on the cell tests of moving points (same answers:
+  // when the signs differ or one product is 0, |det| = |detleft| + |detright| exceeds the bound,
+  // and both products 0 is Collinear, as in the original filter).
   const double detleft = (a.x - c.x) * (b.y - c.y);
   const double detright = (a.y - c.y) * (b.x - c.x);
   const double det = detleft - detright;
-  auto sign = [](double v) {
-    return v > 0 ? Orientation::CounterClockwise : (v < 0 ? Orientation::Clockwise : Orientation::Collinear);
-  };
-  double detsum;
-  if (detleft > 0.0) {
-    if (detright <= 0.0) return sign(det);
-    detsum = detleft + detright;
-  } else if (detleft < 0.0) {
-    if (detright >= 0.0) return sign(det);
-    detsum = -detleft - detright;
-  } else {
-    return sign(det);
-  }
   constexpr double eps = std::numeric_limits<double>::epsilon() / 2.0;
   constexpr double errbound = (3.0 + 16.0 * eps) * eps;
-  if (det >= errbound * detsum) return Orientation::CounterClockwise;
-  if (-det >= errbound * detsum) return Orientation::Clockwise;
+  const double bound = errbound * (std::fabs(detleft) + std::fabs(detright));
+  if (det > bound) return Orientation::CounterClockwise;
+  if (det < -bound) return Orientation::Clockwise;
+  if (detleft == 0.0 && detright == 0.0) return Orientation::Collinear;
   return orientation_exact(a, b, c);
 }
 
