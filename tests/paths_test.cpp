@@ -103,6 +103,35 @@ TEST(Geodesic, TriangleInequalityAndPointQueries) {
   }
 }
 
+// §4.4 node-node: the straight segment when the nodes see each other, else the least
+// |a, w1| + |S(w1, w2)| + |w2, b| over the vertices w1, w2 of their cells, with S from the
+// independent brute force over all map vertices (the oracle's vertex rows skip the city edges).
+TEST(Geodesic, NodeNodeEqualsTheCellVertexFormulaOnBruteForceDistances) {
+  for (uint64_t seed = 41; seed <= 46; ++seed) {
+    SCOPED_TRACE(seed);
+    const mesh::Environment env(polymtsp::testing::random_domain(seed, 3 + seed % 3));
+    const GeodesicOracle g(env, random_free_points(env.domain(), 12, seed), 1);
+    const auto& P = env.partition();
+    const std::vector<Point>& verts = P.points();
+    const auto S = polymtsp::testing::brute_force_distances(env.domain(), verts);
+    const auto pts = random_free_points(env.domain(), 120, seed + 500);
+    int bent = 0;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      const auto a = g.make_node(pts[i]), b = g.make_node(pts[(i * 7 + 3) % pts.size()]);
+      double want = distance(a.p, b.p);
+      if (env.walker().from_point(a.p, a.cell, b.p) != mesh::Visibility::Visible) {
+        ++bent;
+        want = INFINITY;
+        for (int w1 : P.cell(a.cell).vertices)
+          for (int w2 : P.cell(b.cell).vertices)
+            want = std::min(want, distance(a.p, verts[w1]) + S[w1][w2] + distance(verts[w2], b.p));
+      }
+      ASSERT_NEAR(g.node_node(a, b), want, 1e-9 * std::max(1.0, want)) << i;
+    }
+    EXPECT_GT(bent, 10);
+  }
+}
+
 TEST(Geodesic, BadInputGetsClearErrors) {
   const mesh::Environment env(Domain({{0, 0}, {10, 0}, {10, 10}, {0, 10}}, {{{4, 4}, {6, 4}, {6, 6}, {4, 6}}}, 1.0));
   try {

@@ -265,11 +265,15 @@ void GeodesicOracle::index_graph(std::vector<std::vector<std::pair<int, double>>
   stats_.cone_entries = static_cast<long long>(vis_index_->entries());
   adj_start_.assign(N_ + 1, 0);
   adj_relay_end_.assign(N_, 0);
+  adj_vertex_end_.assign(N_, 0);
   for (int u = 0; u < N_; ++u) {
     adj_start_[u + 1] = adj_start_[u] + static_cast<int>(adj[u].size());
     adj_relay_end_[u] = adj_start_[u] + static_cast<int>(std::count_if(adj[u].begin(), adj[u].end(), [&](const auto& e) {
                           return e.first < V_ && P.is_reflex(e.first);
                         }));
+    // The sinks are in ascending node order (build_graph): convex vertices, then cities.
+    adj_vertex_end_[u] = adj_start_[u] + static_cast<int>(std::count_if(adj[u].begin(), adj[u].end(),
+                                                                        [&](const auto& e) { return e.first < V_; }));
   }
   static_assert(sizeof(Edge) == kEdgeRecordBytes, "GraphEstimate::megabytes counts 16-byte edge records");
   adj_.resize(adj_start_[N_]);
@@ -339,7 +343,7 @@ struct GeodesicOracle::DijkstraScratch {
 };
 
 void GeodesicOracle::dijkstra(int source, const std::vector<std::pair<int, double>>& source_adj, double* dist, int* pred,
-                              DijkstraScratch& scratch, uint16_t* code) const {
+                              DijkstraScratch& scratch, uint16_t* code, bool vertices_only) const {
   std::fill(dist, dist + N_, kInf);
   if (pred) std::fill(pred, pred + N_, -1);
   if (code) std::fill(code, code + N_, uint16_t{0xFFFF});
@@ -363,13 +367,14 @@ void GeodesicOracle::dijkstra(int source, const std::vector<std::pair<int, doubl
   while (!scratch.empty()) {
     const int u = scratch.pop();
     const double d = dist[u];
-    const int begin = adj_start_[u], relay_end = adj_relay_end_[u], end = adj_start_[u + 1];
+    const int begin = adj_start_[u], relay_end = adj_relay_end_[u];
+    const int end = vertices_only ? adj_vertex_end_[u] : adj_start_[u + 1];
     // The next node to pop is most likely the heap's top now: start fetching its edges (a row
     // is ~10 cache lines at a random place of the edge array) while u's are relaxed.
     if (!scratch.empty()) {
       const int v = scratch.top();
       const char* first = reinterpret_cast<const char*>(edge + adj_start_[v]);
-      const char* last = reinterpret_cast<const char*>(edge + adj_start_[v + 1]);
+      const char* last = reinterpret_cast<const char*>(edge + (vertices_only ? adj_vertex_end_[v] : adj_start_[v + 1]));
       for (const char* line = first; line < last; line += 64) __builtin_prefetch(line);
     }
     if (hits.size() < static_cast<size_t>(end - begin)) hits.resize(end - begin);
@@ -720,11 +725,12 @@ const std::vector<double>& GeodesicOracle::vertex_row(int w) const {
   ex.from_vertex(
       w, [&](int x) { src.emplace_back(x, distance(pw, P.point(x))); }, [](int) {});
   std::sort(src.begin(), src.end());
+  // Vertex values only (§4.4 joins cell vertices): no edge into a city is relaxed, and no
+  // predecessor is kept.
   std::vector<double> dist(N_);
-  std::vector<int> pred(N_);
   DijkstraScratch scratch;
-  dijkstra(w, src, dist.data(), pred.data(), scratch);
-  dist.resize(V_);  // vertex part only
+  dijkstra(w, src, dist.data(), nullptr, scratch, nullptr, true);
+  dist.resize(V_);
   const std::vector<double>& row = rows_.emplace(w, std::move(dist)).first->second;
   row_ptr_[w].store(&row, std::memory_order_release);
   return row;

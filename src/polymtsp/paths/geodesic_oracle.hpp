@@ -225,9 +225,10 @@ class GeodesicOracle final : public Oracle {
   void allocate_fields(FieldLayout layout);  // sets layout_ (Compact may fall back to Exact)
   struct DijkstraScratch;
   // pred, code (optional): also write each reached node's predecessor / PredRow code (position of
-  // pred in in_from_).
+  // pred in in_from_). vertices_only: relax no edge into a city (their entries stay infinite; the
+  // vertex values and predecessors are the same, cities being sinks).
   void dijkstra(int source_node, const std::vector<std::pair<int, double>>& source_adj, double* dist, int* pred,
-                DijkstraScratch& scratch, uint16_t* code = nullptr) const;
+                DijkstraScratch& scratch, uint16_t* code = nullptr, bool vertices_only = false) const;
   void build_in_lists();
   double exact_vertex_field(int c, int w) const;  // the double the Dijkstra computed, in either layout
   void store_compact(int c, const double* dist, const uint16_t* code);
@@ -244,7 +245,8 @@ class GeodesicOracle final : public Oracle {
   std::vector<Point> node_points_;              // coordinates of graph nodes (vertices, then cities)
   std::unique_ptr<VisibilityIndex> vis_index_;  // cones of reflex vertices and cities, per cell
   std::vector<int> adj_start_;
-  std::vector<int> adj_relay_end_;  // per node: end of its reflex targets in adj_ (sinks follow)
+  std::vector<int> adj_relay_end_;   // per node: end of its reflex targets in adj_ (sinks follow)
+  std::vector<int> adj_vertex_end_;  // per node: end of its vertex targets (the city sinks follow)
   // One record per edge (16 bytes), so a Dijkstra's scan of a row reads one stream: the target
   // and length, and (Compact) the edge's position in its target's in-list (build_in_lists).
   struct Edge {
