@@ -599,20 +599,19 @@ TEST(Report, RefusesRunsThatDisagreeOnTheirProblem) {
     other[c.field] = c.value;
     spit(t.path / "b" / "runs.jsonl", other.dump() + "\n");
     const std::string was = std::string(c.field) == "set" ? "''" : (line.contains(c.field) ? line[c.field].dump() : "none");
-    EXPECT_EQ(
-        error_of([&] { pb::write_report(ro); }),
-        fmt::format("runs of problem 'v' disagree on {}: {} in run v|genius-fast|2|0, {} in run v|genius-fast|2|1 (folders of "
-                    "different suites merged?)",
-                    c.field, was, c.shown));
+    EXPECT_EQ(error_of([&] { pb::write_report(ro); }),
+              fmt::format("runs of problem 'v' disagree on {}: {} in run v|genius-fast|2|0 at {}:1, {} in run "
+                          "v|genius-fast|2|1 at {}:1 (folders of different suites merged?)",
+                          c.field, was, (t.path / "a" / "runs.jsonl").string(), c.shown, (t.path / "b" / "runs.jsonl").string()));
   }
   // A run key names no suite, so the other suite's run may repeat the key: still refused.
   json same_key = line;
   same_key["n"] = 41;
   spit(t.path / "b" / "runs.jsonl", same_key.dump() + "\n");
   EXPECT_EQ(error_of([&] { pb::write_report(ro); }),
-            fmt::format("runs of problem 'v' disagree on n: {} in run v|genius-fast|2|0, 41 in run v|genius-fast|2|0 (folders of "
-                        "different suites merged?)",
-                        line["n"].dump()));
+            fmt::format("runs of problem 'v' disagree on n: {} in run v|genius-fast|2|0 at {}:1, 41 in run "
+                        "v|genius-fast|2|0 at {}:1 (folders of different suites merged?)",
+                        line["n"].dump(), (t.path / "a" / "runs.jsonl").string(), (t.path / "b" / "runs.jsonl").string()));
   EXPECT_FALSE(fs::exists(t.path / "refused"));  // refused before the report folder is made
   // Values compare as numbers: a best-known 100 and 100.0 agree.
   json a100 = line, b100 = line;

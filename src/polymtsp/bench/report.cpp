@@ -33,6 +33,7 @@ namespace {
 struct Run {
   nlohmann::json j;
   std::string key, problem, set, solver;
+  std::string where;  ///< "file:line" of the line (messages)
   int k = 0, n = 0, trial = 0;
   double L = 0, CE = 0, CQ = 0, T = 0;
   double max_time = 0;  ///< the fleet objective, seconds (L for lines written before fleets)
@@ -130,7 +131,8 @@ RunSet read_runs(const std::vector<std::string>& dirs, ReportSummary& sum) {
         // A line that parses but holds a bad trace is refused, not skipped: its run would
         // silently drop out of (or distort) the time-to-target curves.
         r->has_trace = r->j.contains("trace");
-        r->trace = trace_from_json(r->j, fmt::format("{}:{}", f.string(), numbers[i]));
+        r->where = fmt::format("{}:{}", f.string(), numbers[i]);
+        r->trace = trace_from_json(r->j, r->where);
         if (!file_of.emplace(r->key, f.string()).second) {  // recorded twice: keep the first
           if (sum.duplicates++ == 0) sum.first_duplicate = fmt::format("{} in {} and {}", r->key, file_of[r->key], f.string());
           rs.repeats.push_back(std::move(*r));
@@ -181,9 +183,9 @@ void check_same_problem(const RunSet& rs) {
   std::map<std::pair<std::string, int>, const Run*> first_k;  // (problem, k) -> its first run
   auto refuse = [](const Run& a, const Run& b, const char* field, const std::string& va, const std::string& vb) {
     throw InputError(
-        fmt::format("runs of problem '{}' disagree on {}: {} in run {}, {} in run {} (folders of different "
-                    "suites merged?)",
-                    a.problem, field, va, a.key, vb, b.key));
+        fmt::format("runs of problem '{}' disagree on {}: {} in run {} at {}, {} in run {} at {} (folders of "
+                    "different suites merged?)",
+                    a.problem, field, va, a.key, a.where, vb, b.key, b.where));
   };
   const nlohmann::json none;
   auto field = [&](const Run& r, const char* key) -> const nlohmann::json& { return r.j.contains(key) ? r.j[key] : none; };
