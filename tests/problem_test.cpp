@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -18,6 +19,7 @@
 #include "polymtsp/geometry/error.hpp"
 #include "polymtsp/io/load_problem.hpp"
 #include "polymtsp/io/map_file.hpp"
+#include "polymtsp/plan.hpp"
 #include "polymtsp/problem/problem_input.hpp"
 #include "polymtsp/problem/solution.hpp"
 #include "polymtsp/solvers/genius/genius.hpp"
@@ -144,6 +146,52 @@ TEST(FromPolygon, AsksNodeQueriesWithTheGoalCount) {
     ASSERT_NE(geo, nullptr);
     EXPECT_EQ(geo->layout(), paths::FieldLayout::Exact);
   }
+}
+
+// ProblemOptions::exact_field_limit moves the Exact / Compact / Paths boundary (a caller short of
+// memory lowers it; here it brings a small map to the large maps' layouts). Compact and Paths give
+// the same city distances; plan() refuses a SOM run on a problem built without node queries and
+// plans hgs on it.
+TEST(FromPolygon, ExactFieldLimitChoosesTheLayout) {
+  const problem::Problem exact = problem::Problem::from_polygon(kBorder, kHoles, kCities);
+  auto build = [&](bool node_queries, double limit) {
+    problem::ProblemOptions opt;
+    opt.node_queries = [=](int) { return node_queries; };
+    opt.exact_field_limit = limit;
+    return problem::Problem::from_polygon(kBorder, kHoles, kCities, opt);
+  };
+  auto layout = [](const problem::Problem& pr) { return dynamic_cast<const paths::GeodesicOracle&>(pr.oracle()).layout(); };
+  EXPECT_EQ(layout(exact), paths::FieldLayout::Exact);
+  EXPECT_EQ(layout(build(false, 1e6)), paths::FieldLayout::Exact);  // fits 1 MB
+  const problem::Problem compact = build(true, 0), paths_only = build(false, 0);
+  EXPECT_EQ(layout(compact), paths::FieldLayout::Compact);
+  EXPECT_EQ(layout(paths_only), paths::FieldLayout::Paths);
+  for (int i = 0; i < exact.size(); ++i)
+    for (int j = 0; j < exact.size(); ++j) {
+      EXPECT_EQ(compact.oracle().city_distance(i, j), exact.oracle().city_distance(i, j));
+      EXPECT_EQ(paths_only.oracle().city_distance(i, j), exact.oracle().city_distance(i, j));
+    }
+  PlanRequest rq;
+  rq.robots = 2;
+  rq.solver = "som-cc";
+  EXPECT_EQ(error_of([&] { plan(paths_only, rq); }),
+            "solver som-cc asks node queries, but the problem was built without them (ProblemOptions::node_queries, "
+            "in Python the solvers= of the Problem, answered false for 12 goals)");
+  auto visits_every_goal_once = [](const Plan& p) {
+    std::vector<int> seen;
+    for (const auto& t : p.tours) seen.insert(seen.end(), t.cities.begin(), t.cities.end());
+    std::sort(seen.begin(), seen.end());
+    std::vector<int> want(12);
+    for (int i = 0; i < 12; ++i) want[i] = i;
+    return seen == want;
+  };
+  EXPECT_TRUE(visits_every_goal_once(plan(compact, rq)));
+  rq.solver = "genius-fast";
+  const Plan p = plan(paths_only, rq);
+  EXPECT_TRUE(visits_every_goal_once(p));
+  EXPECT_EQ(p.max_length, plan(exact, rq).max_length);  // the same distances, the same plan
+  for (const double bad : {-1.0, std::numeric_limits<double>::quiet_NaN()})
+    EXPECT_EQ(error_of([&] { build(true, bad); }), fmt::format("exact_field_limit must be a number of bytes >= 0, got {}", bad));
 }
 
 TEST(FromPolygon, TwoHolesTwelvePointsGiveExactDistancesAndAValidPlan) {

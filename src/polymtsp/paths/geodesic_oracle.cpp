@@ -136,13 +136,13 @@ double exact_field_bytes(int vertices, int cities) {
 }
 }  // namespace
 
-FieldLayout field_layout(int vertices, int cities, bool node_queries) {
-  if (exact_field_bytes(vertices, cities) <= kExactFieldBytes) return FieldLayout::Exact;
+FieldLayout field_layout(int vertices, int cities, bool node_queries, double exact_limit) {
+  if (exact_field_bytes(vertices, cities) <= exact_limit) return FieldLayout::Exact;
   return node_queries ? FieldLayout::Compact : FieldLayout::Paths;
 }
 
-double field_bytes(int vertices, int cities, bool node_queries) {
-  const FieldLayout layout = field_layout(vertices, cities, node_queries);
+double field_bytes(int vertices, int cities, bool node_queries, double exact_limit) {
+  const FieldLayout layout = field_layout(vertices, cities, node_queries, exact_limit);
   if (layout == FieldLayout::Exact) return exact_field_bytes(vertices, cities);
   const double n = cities, v = vertices;
   const double paths = n * (n - 1) / 2 * sizeof(double) + n * (v + n) * sizeof(uint16_t);

@@ -104,13 +104,14 @@ enum class FieldLayout { Exact, Compact, Paths };
 /// 1.6 GB Compact). A constant, not the machine's memory, so that plans do not depend on it.
 inline constexpr double kExactFieldBytes = 1024.0 * 1024.0 * 1024.0;
 
-/// The layout GeodesicOracle uses for v map vertices and n cities: Exact up to kExactFieldBytes,
-/// then Compact, or Paths when `node_queries` is false (Compact and Paths also need every node to
-/// have fewer than 65 534 reflex in-neighbours; beyond that the oracle falls back to Exact).
-FieldLayout field_layout(int vertices, int cities, bool node_queries = true);
+/// The layout GeodesicOracle uses for v map vertices and n cities: Exact up to `exact_limit`
+/// bytes of Exact fields (default kExactFieldBytes), then Compact, or Paths when `node_queries`
+/// is false (Compact and Paths also need every node to have fewer than 65 534 reflex
+/// in-neighbours; beyond that the oracle falls back to Exact).
+FieldLayout field_layout(int vertices, int cities, bool node_queries = true, double exact_limit = kExactFieldBytes);
 
 /// Bytes of the distance fields in that layout.
-double field_bytes(int vertices, int cities, bool node_queries = true);
+double field_bytes(int vertices, int cities, bool node_queries = true, double exact_limit = kExactFieldBytes);
 
 /// Cities must lie in W (CityCells of env). O(samples / sources) of the graph build.
 GraphEstimate estimate_graph(const mesh::Environment& env, const std::vector<Point>& cities, int samples = 64);

@@ -283,12 +283,12 @@ void check_cities_reachable(const mesh::Environment& env, const std::vector<geom
 }
 
 // Refuses, before building them, distance structures above memory_limit_mb().
-void check_memory(const mesh::Environment& env, const std::vector<Point>& points, bool node_queries) {
+void check_memory(const mesh::Environment& env, const std::vector<Point>& points, bool node_queries, double exact_limit) {
   // The distance fields dominate memory (paths::field_bytes: 12 bytes per city x graph node, or
   // about 6 in the compact layout of large maps). Refuse up front instead of failing half-way.
   const int vertices = env.partition().vertex_count(), cities = static_cast<int>(points.size());
   const double nodes = static_cast<double>(vertices) + cities;
-  const double need_mb = paths::field_bytes(vertices, cities, node_queries) / (1024.0 * 1024.0);
+  const double need_mb = paths::field_bytes(vertices, cities, node_queries, exact_limit) / (1024.0 * 1024.0);
   const double limit_mb = memory_limit_mb();
   if (need_mb > limit_mb)
     throw InputError(
@@ -414,10 +414,11 @@ std::unique_ptr<paths::Oracle> build_oracle(const mesh::Environment* env, const 
                                             geometry::Metric metric, const ProblemOptions& opt, int goals) {
   if (!env) return std::make_unique<paths::EuclideanOracle>(points, metric);
   const bool node_queries = !opt.node_queries || opt.node_queries(goals);
-  paths::run_stage(opt.progress, paths::PreprocessStage::GraphEstimate, [&] { check_memory(*env, points, node_queries); });
+  paths::run_stage(opt.progress, paths::PreprocessStage::GraphEstimate,
+                   [&] { check_memory(*env, points, node_queries, opt.exact_field_limit); });
   try {
-    const paths::FieldLayout layout =
-        paths::field_layout(env->partition().vertex_count(), static_cast<int>(points.size()), node_queries);
+    const paths::FieldLayout layout = paths::field_layout(env->partition().vertex_count(), static_cast<int>(points.size()),
+                                                          node_queries, opt.exact_field_limit);
     return std::make_unique<paths::GeodesicOracle>(*env, points, opt.threads, opt.progress, layout);
   } catch (const InputError& e) {
     // Re-word oracle indices (depot first) as input city indices.
@@ -503,6 +504,8 @@ Problem Problem::from_input(ProblemInput in, const ProblemOptions& opt) {
       throw InputError(fmt::format("--scale must be a positive number, got {}", *opt.scale));
     in.scale = *opt.scale;
   }
+  if (!(opt.exact_field_limit >= 0))
+    throw InputError("exact_field_limit", fmt::format("must be a number of bytes >= 0, got {}", opt.exact_field_limit));
   const double radius = opt.robot_radius.value_or(in.robot_radius);
   if (!(std::isfinite(radius) && radius >= 0))
     throw InputError(fmt::format("--robot-radius must be a finite number >= 0, got {}", radius));

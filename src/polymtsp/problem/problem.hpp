@@ -49,6 +49,10 @@ struct ProblemOptions {
   /// still answer exactly, re-summing predecessor chains, but slowly. Maps below that bound get
   /// the same Exact fields either way.
   std::function<bool(int goals)> node_queries;
+  /// Bytes (>= 0): the largest Exact distance fields; a map whose Exact fields need more gets the
+  /// Compact layout, or Paths when node_queries answers false (paths::field_layout). The default
+  /// is a constant, so plans do not depend on the machine; a caller short of memory lowers it.
+  double exact_field_limit = paths::kExactFieldBytes;
   paths::ProgressFn progress;  ///< preprocessing progress (empty: none); see GeodesicOracle
   /// The robots' starts, ends, limits and speeds (checked with check_fleet, then every start
   /// and fixed end must lie in the depot's free-space component). None: k robots at the depot,
