@@ -102,8 +102,10 @@ std::vector<std::pair<std::string, nlohmann::json>> solver_runs(const py::object
 }
 
 polymtsp::ProblemOptions problem_options(std::optional<double> robot_radius, std::optional<double> scale, const py::object& depot,
-                                         int threads, const py::object& fleet, const py::object& solvers = py::none()) {
+                                         int threads, const py::object& fleet, const py::object& solvers = py::none(),
+                                         std::optional<double> exact_field_limit = std::nullopt) {
   polymtsp::ProblemOptions opt;
+  if (exact_field_limit) opt.exact_field_limit = *exact_field_limit;  // checked by the library
   if (!solvers.is_none()) {
     auto runs = solver_runs(solvers);
     opt.node_queries = [runs = std::move(runs)](int goals) { return polymtsp::solvers::any_node_queries(runs, goals); };
@@ -271,13 +273,14 @@ void bind_problem(py::module_& m) {
       .def_static(
           "from_file",
           [](const std::string& path, std::optional<double> robot_radius, std::optional<double> scale, const py::object& depot,
-             std::optional<std::string> cities, int threads, const py::object& fleet, const py::object& solvers) {
-            const auto opt = problem_options(robot_radius, scale, depot, threads, fleet, solvers);
+             std::optional<std::string> cities, int threads, const py::object& fleet, const py::object& solvers,
+             std::optional<double> exact_field_limit) {
+            const auto opt = problem_options(robot_radius, scale, depot, threads, fleet, solvers, exact_field_limit);
             return build_problem([&] { return polymtsp::io::load_problem(path, opt, cities); });
           },
           py::arg("path"), py::kw_only(), py::arg("robot_radius") = py::none(), py::arg("scale") = py::none(),
           py::arg("depot") = py::none(), py::arg("cities") = py::none(), py::arg("threads") = 0, py::arg("fleet") = py::none(),
-          py::arg("solvers") = py::none(),
+          py::arg("solvers") = py::none(), py::arg("exact_field_limit") = py::none(),
           "Reads a map or instance file (any format `polymtsp solve` reads) and builds its Problem.\n\n"
           "robot_radius: world units (>= 0), default the file's ROBOT_RADIUS or 0; scale: world units per map unit\n"
           "(> 0), default the file's; depot: None, 'center', 'X,Y', 'city:I', an (x, y) pair or an input city index;\n"
@@ -286,24 +289,26 @@ void bind_problem(py::module_& m) {
           "solvers: None (any solver), or the solvers you will plan with, each a name or a (name, params) pair:\n"
           "when none of them asks the SOM's node queries (e.g. ['hgs'] above 500 goals, ['genius-fast']), a map\n"
           "whose exact distance fields pass 1 GiB keeps half the memory (field_layout 'paths'); a SOM plan on\n"
-          "such a problem is then refused.\n"
+          "such a problem is then refused. exact_field_limit: bytes (>= 0), where that boundary lies (default\n"
+          "1 GiB of exact fields; lower it to save memory: 'compact' fields, or 'paths' without node queries).\n"
           "Raises ValueError with the library's message for bad input.")
       .def_static(
           "from_polygon",
           [](const py::object& border, const py::object& holes, const py::object& cities, std::optional<double> robot_radius,
              std::optional<double> scale, const py::object& depot, int threads, const py::object& fleet,
-             const py::object& solvers) {
+             const py::object& solvers, std::optional<double> exact_field_limit) {
             const std::vector<Point> b = to_points(border, "border");
             std::vector<std::vector<Point>> h;
             size_t i = 0;
             for (const py::handle hole : holes) h.push_back(to_points(hole, "holes[" + std::to_string(i++) + "]"));
             const std::vector<Point> c = to_points(cities, "cities");
-            const auto opt = problem_options(robot_radius, scale, depot, threads, fleet, solvers);
+            const auto opt = problem_options(robot_radius, scale, depot, threads, fleet, solvers, exact_field_limit);
             return build_problem([&] { return polymtsp::Problem::from_polygon(b, h, c, opt); });
           },
           py::arg("border"), py::arg("holes") = py::list(), py::arg("cities") = py::list(), py::kw_only(),
           py::arg("robot_radius") = py::none(), py::arg("scale") = py::none(), py::arg("depot") = py::none(),
           py::arg("threads") = 0, py::arg("fleet") = py::none(), py::arg("solvers") = py::none(),
+          py::arg("exact_field_limit") = py::none(),
           "A map in memory: border the outer ring, holes the obstacles, cities the goals, each a list of (x, y)\n"
           "pairs or an (N, 2) numpy array in map units (rings closed implicitly, any orientation). Options as\n"
           "from_file; the default depot is the center depot (paper section 6).")

@@ -23,6 +23,7 @@ class Problem:
         threads: int = 0,
         fleet: Optional[dict[str, Any]] = None,
         solvers: Optional[Sequence[Union[str, Tuple[str, dict[str, Any]]]]] = None,
+        exact_field_limit: Optional[float] = None,
     ) -> Problem: ...
     @staticmethod
     def from_polygon(
@@ -36,6 +37,7 @@ class Problem:
         threads: int = 0,
         fleet: Optional[dict[str, Any]] = None,
         solvers: Optional[Sequence[Union[str, Tuple[str, dict[str, Any]]]]] = None,
+        exact_field_limit: Optional[float] = None,
     ) -> Problem: ...
     @staticmethod
     def from_points(

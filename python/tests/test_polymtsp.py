@@ -181,6 +181,16 @@ def test_solvers_choose_the_field_layout():
     for solvers, message in bad:
         with pytest.raises(ValueError, match=message):
             polymtsp.Problem.from_file(WAREHOUSE, solvers=solvers)
+    # exact_field_limit=0 gives the small map the layouts of maps above 1 GiB of exact fields.
+    assert polymtsp.Problem.from_polygon(BORDER, [HOLE], GOALS, exact_field_limit=0).field_layout == "compact"
+    lean = polymtsp.Problem.from_polygon(BORDER, [HOLE], GOALS, solvers=["genius-fast"], exact_field_limit=0)
+    assert lean.field_layout == "paths"
+    full = polymtsp.Problem.from_polygon(BORDER, [HOLE], GOALS)
+    assert polymtsp.plan(lean, 2, solver="genius-fast").max_length == polymtsp.plan(full, 2, solver="genius-fast").max_length
+    with pytest.raises(ValueError, match=r"^solver som-cc asks node queries, but the problem was built without them "):
+        polymtsp.plan(lean, 2, solver="som-cc")
+    with pytest.raises(ValueError, match=r"^exact_field_limit must be a number of bytes >= 0, got -1$"):
+        polymtsp.Problem.from_file(WAREHOUSE, exact_field_limit=-1)
 
 
 def _long_problem():
