@@ -52,6 +52,9 @@ TEST(Predicates, OrientationMatchesExactIntegerArithmeticOnSmallGrids) {
     ++seen[want + 1];
   }
   for (int n : seen) EXPECT_GT(n, 10000);
+  // Products that underflow: errbound * detsum rounds to 0 with det == 0, where Shewchuk's
+  // branches answered CounterClockwise; the exact evaluation decides (the points are on y = x).
+  EXPECT_EQ(orientation({1e-155, 1e-155}, {2e-155, 2e-155}, {0, 0}), Orientation::Collinear);
 }
 
 TEST(Predicates, ExactFallbackOnFractionalCoordinates) {

@@ -1,5 +1,6 @@
 // Resource limits (issue 11 items 8, 13, 14): size estimates that refuse up front, the time limit
 // honoured inside SOM epochs and GENIUS, the fast lower bound without a map.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -163,6 +164,42 @@ TEST(GeniusTimeLimit, RefusesAMatrixAboveTheMemoryLimit) {
     EXPECT_STREQ(e.what(),
                  "problem too large for GENIUS: its distance matrix and neighbour lists need about 11.5 MB (1001 cities x 1001 "
                  "x 12 bytes), above the limit of 5 MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)");
+  }
+}
+
+// The memory check sizes the fields in the layout the oracle will build: with exact_field_limit
+// lowered to 0 (and no node queries) a refusal counts the Paths layout's bytes per pair, not the
+// Exact 12.
+TEST(MemoryLimit, FieldCheckFollowsTheExactFieldLimit) {
+  const std::vector<Point> border = {{0, 0}, {20, 0}, {20, 12}, {0, 12}};
+  const std::vector<std::vector<Point>> holes = {{{4, 3}, {8, 3}, {8, 9}, {4, 9}}};
+  const std::vector<Point> cities = {{1, 1}, {2, 6}, {10, 1}, {10, 11}, {15, 6}, {19, 11}};
+  ScopedMemoryLimit limit("0.0001");  // 105 bytes: below every layout's fields
+  auto refusal = [&](bool node_queries, double exact_limit) {
+    problem::ProblemOptions opt;
+    opt.node_queries = [=](int) { return node_queries; };
+    opt.exact_field_limit = exact_limit;
+    try {
+      (void)problem::Problem::from_polygon(border, holes, cities, opt);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const int v = 8, n = 7;  // map vertices; the goals and the center depot
+  auto per_pair = [&](bool node_queries, double exact_limit) {
+    return fmt::format("x {:.0f} bytes)", paths::field_bytes(v, n, node_queries, exact_limit) / (n * (v + n)));
+  };
+  EXPECT_EQ(per_pair(false, paths::kExactFieldBytes), "x 12 bytes)");
+  EXPECT_EQ(per_pair(true, 0), "x 6 bytes)");
+  EXPECT_EQ(per_pair(false, 0), "x 4 bytes)");
+  for (const auto& [queries, exact_limit] :
+       std::vector<std::pair<bool, double>>{{false, paths::kExactFieldBytes}, {true, 0}, {false, 0}}) {
+    const std::string got = refusal(queries, exact_limit);
+    EXPECT_NE(got.find("problem too large: the distance fields need about "), std::string::npos) << got;
+    EXPECT_NE(got.find(fmt::format("({} cities x {} graph nodes {}", n, v + n, per_pair(queries, exact_limit))),
+              std::string::npos)
+        << got;
   }
 }
 

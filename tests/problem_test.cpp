@@ -151,7 +151,7 @@ TEST(FromPolygon, AsksNodeQueriesWithTheGoalCount) {
 // ProblemOptions::exact_field_limit moves the Exact / Compact / Paths boundary (a caller short of
 // memory lowers it; here it brings a small map to the large maps' layouts). Compact and Paths give
 // the same city distances; plan() refuses a SOM run on a problem built without node queries and
-// plans hgs on it.
+// plans genius-fast on it.
 TEST(FromPolygon, ExactFieldLimitChoosesTheLayout) {
   const problem::Problem exact = problem::Problem::from_polygon(kBorder, kHoles, kCities);
   auto build = [&](bool node_queries, double limit) {
@@ -162,7 +162,7 @@ TEST(FromPolygon, ExactFieldLimitChoosesTheLayout) {
   };
   auto layout = [](const problem::Problem& pr) { return dynamic_cast<const paths::GeodesicOracle&>(pr.oracle()).layout(); };
   EXPECT_EQ(layout(exact), paths::FieldLayout::Exact);
-  EXPECT_EQ(layout(build(false, 1e6)), paths::FieldLayout::Exact);  // fits 1 MB
+  EXPECT_EQ(layout(build(false, 1e6)), paths::FieldLayout::Exact);  // fits 10^6 bytes
   const problem::Problem compact = build(true, 0), paths_only = build(false, 0);
   EXPECT_EQ(layout(compact), paths::FieldLayout::Compact);
   EXPECT_EQ(layout(paths_only), paths::FieldLayout::Paths);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs every case of tests/bad_inputs/EXPECTED: the command must exit with status 2 within 10 s,
-# print exactly the expected one-line message on stderr and leave no output file behind (solve
-# and render get --out/--png into a scratch folder that must stay empty: no file, no temporary).
+# print exactly the expected one-line message on stderr and leave no output file behind (solve,
+# render, view and bench-report get --out/--png into a scratch folder that must stay empty: no
+# file, no temporary, no report folder).
 # {dir} in the command is the bad_inputs folder (e.g. render --plan {dir}/plan.json). Leading
 # NAME=VALUE words of the command are set in its environment (POLYMTSP_MEMORY_LIMIT_MB=1 solve).
 set -u
@@ -26,6 +27,7 @@ while IFS='|' read -r file cmd expected; do
     solve*) extra=(--out "$tmp/outputs/plan.json" --png "$tmp/outputs/plan.png") ;;
     render*) extra=(--png "$tmp/outputs/plan.png") ;;
     view*) extra=(--out "$tmp/outputs/plan.html") ;;
+    bench-report*) extra=(--out "$tmp/outputs/report") ;;
   esac
   mkdir -p "$tmp/outputs"
   # shellcheck disable=SC2086

@@ -22,9 +22,11 @@ inline Orientation orientation(Point a, Point b, Point c) {
   // Shewchuk's orient2d filter: det = (b-a) x (c-a) evaluated as detleft - detright; the
   // bound (3 + 16 eps) eps * (|detleft| + |detright|) guarantees the sign of the rounded result.
   // Written with one predictable test per outcome instead of Shewchuk's branches on the signs of
-  // detleft and detright, which mispredict on the cell tests of moving points (same answers:
+  // detleft and detright, which mispredict on the cell tests of moving points. The answers are
+  // his filter's whenever no product underflows (Domain's coordinate limit rules out overflow):
   // when the signs differ or one product is 0, |det| = |detleft| + |detright| exceeds the bound,
-  // and both products 0 is Collinear, as in the original filter).
+  // and both products 0 is Collinear. Where errbound * detsum underflows to 0 with det == 0 his
+  // filter answered CounterClockwise; this one asks orientation_exact.
   const double detleft = (a.x - c.x) * (b.y - c.y);
   const double detright = (a.y - c.y) * (b.x - c.x);
   const double det = detleft - detright;

@@ -285,7 +285,8 @@ void check_cities_reachable(const mesh::Environment& env, const std::vector<geom
 // Refuses, before building them, distance structures above memory_limit_mb().
 void check_memory(const mesh::Environment& env, const std::vector<Point>& points, bool node_queries, double exact_limit) {
   // The distance fields dominate memory (paths::field_bytes: 12 bytes per city x graph node, or
-  // about 6 in the compact layout of large maps). Refuse up front instead of failing half-way.
+  // about 6 in the Compact layout, 2 in Paths, above exact_limit bytes of Exact fields). Refuse up
+  // front instead of failing half-way.
   const int vertices = env.partition().vertex_count(), cities = static_cast<int>(points.size());
   const double nodes = static_cast<double>(vertices) + cities;
   const double need_mb = paths::field_bytes(vertices, cities, node_queries, exact_limit) / (1024.0 * 1024.0);

@@ -52,6 +52,8 @@ struct ProblemOptions {
   /// Bytes (>= 0): the largest Exact distance fields; a map whose Exact fields need more gets the
   /// Compact layout, or Paths when node_queries answers false (paths::field_layout). The default
   /// is a constant, so plans do not depend on the machine; a caller short of memory lowers it.
+  /// (A map with a node of 65 534 or more reflex in-neighbours keeps Exact fields whatever the
+  /// limit: paths::field_layout.)
   double exact_field_limit = paths::kExactFieldBytes;
   paths::ProgressFn progress;  ///< preprocessing progress (empty: none); see GeodesicOracle
   /// The robots' starts, ends, limits and speeds (checked with check_fleet, then every start
