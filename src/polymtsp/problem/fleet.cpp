@@ -1,6 +1,7 @@
 #include "polymtsp/problem/fleet.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <charconv>
@@ -74,9 +75,10 @@ class RobotReader {
 
   Robot read(const nlohmann::json& j) const {
     if (!j.is_object()) fail("", "an object", j);
-    if (const auto key = unknown_key(j, {"name", "start", "end", "max_length", "speed"}))
+    static constexpr std::initializer_list<const char*> kKeys = {"name", "start", "end", "max_length", "speed"};
+    if (const auto key = unknown_key(j, kKeys))
       throw InputError(
-          located(source_, fmt::format("{} has unknown field \"{}\" (known: name, start, end, max_length, speed)", at_, *key)));
+          located(source_, fmt::format("{} has unknown field \"{}\" (known: {})", at_, *key, fmt::join(kKeys, ", "))));
     Robot r;
     r.start_label = located(source_, at_ + ".start");
     r.end_label = located(source_, at_ + ".end");
