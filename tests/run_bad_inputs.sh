@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Runs every case of tests/bad_inputs/EXPECTED: the command must exit with status 2 within 10 s,
-# print exactly the expected one-line message on stderr and leave no output file behind (solve,
-# render, view and bench-report get --out/--png into a scratch folder that must stay empty: no
-# file, no temporary, no report folder).
-# {dir} in the command is the bad_inputs folder (e.g. render --plan {dir}/plan.json). Leading
+# print exactly the expected one-line message on stderr and leave no output file behind: every
+# output goes into a scratch folder that must stay empty (no file, no temporary, no report
+# folder). solve, render, view and bench-report get their --out/--png there; the other commands
+# name it as {out}.
+# {dir} in the command is the bad_inputs folder (e.g. render --plan {dir}/plan.json); {out}, in the
+# command and the message, is the scratch folder (sense --range 0 --out {out}/locations.txt). Leading
 # NAME=VALUE words of the command are set in its environment (POLYMTSP_MEMORY_LIMIT_MB=1 solve).
 set -u
 BIN="$1"; DIR="$2"
@@ -17,6 +19,8 @@ while IFS='|' read -r file cmd expected; do
   want="${expected//\{file\}/$path}"
   want="${want//\{dir\}/$ABSDIR}"
   cmd="${cmd//\{dir\}/$ABSDIR}"
+  cmd="${cmd//\{out\}/$tmp/outputs}"
+  want="${want//\{out\}/$tmp/outputs}"
   envs=()
   while [[ "$cmd" =~ ^([A-Z_][A-Z0-9_]*=[^ ]*)\ (.*)$ ]]; do
     envs+=("${BASH_REMATCH[1]}")

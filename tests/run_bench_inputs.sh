@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Bench input edge cases:
 #  1. Every bench refusal of tests/bad_inputs/EXPECTED happens before --out exists: each bench
-#     case is rerun with --out in a fresh folder, which must not be created; so do refusals that
-#     need the problem loaded (bad depots).
+#     case is rerun with its --out {out}/bench replaced by a fresh folder, which must not be created; so do
+#     refusals that need the problem loaded (bad depots).
 #  2. File names that are not UTF-8 (suite file, its folder, --out): the runs are recorded as
 #     valid JSON lines, the bytes replaced by U+FFFD, and bench-report reads every line.
 set -u
@@ -17,7 +17,7 @@ while IFS='|' read -r file cmd _; do
   n=$((n + 1))
   out="$tmp/never$n"
   # shellcheck disable=SC2086
-  timeout 10 "$BIN" ${cmd//\/tmp\/polymtsp_never_written/$out} "$BAD/$file" >/dev/null 2>&1
+  timeout 10 "$BIN" ${cmd//\{out\}\/bench/$out} "$BAD/$file" >/dev/null 2>&1
   rc=$?
   [ "$rc" -eq 2 ] || fail "$file ($cmd): exit $rc, expected 2"
   [ ! -e "$out" ] || fail "$file ($cmd): refused, but created --out"
