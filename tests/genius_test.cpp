@@ -151,6 +151,33 @@ TEST(Genius, NeverWorseThanItsStartValidAndDeterministic) {
   }
 }
 
+// Unstringing does not depend on the size of the coordinates: a power-of-two scale is exact in
+// every distance, so the same tours come out. (It refused improvements below an absolute 1e-12,
+// so on a tiny map it kept the tour it was given.)
+TEST(Geni, UsTakesTheSameStepsAtPowerOfTwoScales) {
+  int improved = 0;
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    const auto pts = random_points(30, seed + 700);
+    // A poor tour (the input order), which unstringing shortens.
+    Tour start(30);
+    std::iota(start.begin(), start.end(), 0);
+    const DistanceMatrix d = matrix_of(pts);
+    Tour base = start;
+    const double base_len = Geni(d, 5).unstring_string(base);
+    improved += base != start;
+    for (double s : {0x1p-60, 0x1p+30}) {
+      std::vector<geometry::Point> q = pts;
+      for (auto& x : q) x = {x.x * s, x.y * s};
+      const DistanceMatrix ds = matrix_of(q);
+      Tour t = start;
+      const double len = Geni(ds, 5).unstring_string(t);
+      EXPECT_EQ(t, base) << "seed " << seed << ", scale " << s;
+      EXPECT_EQ(len, base_len * s) << "seed " << seed << ", scale " << s;
+    }
+  }
+  EXPECT_EQ(improved, 10);
+}
+
 TEST(Genius, QualityNotWorseThanFastOnAverage) {
   double fast = 0, quality = 0;
   for (uint64_t seed = 1; seed <= 6; ++seed) {

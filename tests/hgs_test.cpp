@@ -339,6 +339,27 @@ TEST(HgsSolver, ReachesTheOptimumOfTinyFleetInstances) {
   }
 }
 
+// The search does not depend on the size of the coordinates. A power-of-two scale is exact in
+// every distance (double and the float matrix alike), so a scale-free search takes the same
+// decisions. (Its tolerance had a floor of 1 map unit: at 2^-27 an mtsp51 cycled without end.)
+// Without the SOM seed: the paper's SOM stops at an error below delta = 0.001 world units.
+TEST(HgsSolver, SamePlanAtPowerOfTwoScales) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(0, 100);
+  std::vector<geometry::Point> p(41);
+  for (auto& q : p) q = {u(rng), u(rng)};
+  HgsParams prm;
+  prm.iterations = 40;
+  prm.seed_solver = "none";
+  const SolveResult base = run_hgs(paths::EuclideanOracle(p), 40, nullptr, 3, 5, prm);
+  for (double s : {0x1p-27, 0x1p-45, 0x1p+30}) {
+    std::vector<geometry::Point> q = p;
+    for (auto& x : q) x = {x.x * s, x.y * s};
+    // (A time limit far above the run's ~0.1 s, so that a cycling search fails instead of hanging.)
+    EXPECT_EQ(run_hgs(paths::EuclideanOracle(q), 40, nullptr, 3, 5, prm, 30.0).tours, base.tours) << "scale " << s;
+  }
+}
+
 TEST(HgsSolver, SameSeedAndIterationsSamePlan) {
   const paths::EuclideanOracle o = random_oracle(120, 0, 3);
   HgsParams prm;

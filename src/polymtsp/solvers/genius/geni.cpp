@@ -342,7 +342,8 @@ double Geni::remove(const TourIndex& ix, int at, Tour* out) const {
 double Geni::unstring_string(Tour& tour, const StopCondition* stop) const {
   double len = tour_length(*d_, tour);
   if (tour.size() < 4) return len;
-  // Relative tolerance: accept only improvements above rounding noise, so the loop terminates.
+  // Relative tolerance: accept only improvements above rounding noise, so the loop terminates
+  // (relative to the tour alone: an absolute floor would refuse every move on a tiny map).
   const double eps = 1e-12;
   Tour removed, reinserted;
   for (bool improved = true; improved;) {
@@ -354,7 +355,7 @@ double Geni::unstring_string(Tour& tour, const StopCondition* stop) const {
       const int at = ix->pos(x);
       const double dr = remove(*ix, at, &removed);
       const double di = insert(TourIndex(*this, removed), x, &reinserted);
-      if (dr + di < -eps * std::max(1.0, len)) {
+      if (dr + di < -eps * len) {
         tour.swap(reinserted);
         len = tour_length(*d_, tour);
         ix = std::make_unique<TourIndex>(*this, tour);

@@ -72,8 +72,11 @@ std::optional<Instance> Instance::build(const paths::Oracle& oracle, double scal
   // A change below eps is noise. Relative to the FASTEST robot's times: a tolerance from the
   // slowest would swallow every move of the fast robots (reviewed: speeds 1e-7 and 1000 froze the
   // search at its seed). problem::kMaxSpeedRatio (1e3) keeps the rounding of the slowest robot's double sums (~1e-16 n x 1e3)
-  // below it.
-  ins.eps_ = 1e-9 * std::max(1.0, longest) * scale / fastest;
+  // below it. Relative to the longest distance only, without an absolute floor: a floor of 1 map
+  // unit made eps 1e-3 of the routes on a map 1e-6 units across, and the search cycled on moves
+  // within it (an mtsp51 scaled by 1e-8 never finished). 0 when every city coincides: then
+  // every cost is exactly 0 and nothing is an improvement.
+  ins.eps_ = 1e-9 * longest * scale / fastest;
 
   // Granular neighbour lists (Toth & Vigo 2003; Vidal 2022 §3.3): the nearest goals only.
   const int g = std::min(granularity, goals - 1);
