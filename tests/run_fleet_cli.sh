@@ -35,5 +35,15 @@ elif [[ $rc -eq 0 ]]; then
 else
   bad "over-limit solve exit $rc: $(cat "$tmp/err")"
 fi
+# A route within the limit's tolerance (1e-9 relative) is within it for solve and for every
+# reader of its plan: one open route of 8 + 8 sqrt(2) = 19.31370849898476 units under a limit
+# 6e-14 below that (solve said feasible, view refused the plan as over its limit).
+printf '[BORDER]\n0 0\n10 0\n10 10\n0 10\n\n[CITIES]\n9 1\n1 9\n' >"$tmp/sq.txt"
+"$BIN" solve "$tmp/sq.txt" -k 1 --starts 1,1 --ends open --max-length 19.3137084989847 --no-time -q --out "$tmp/edge.json" ||
+  bad "route within the limit's tolerance: solve exit $?"
+python3 -c "import json,sys; j=json.load(open('$tmp/edge.json')); sys.exit(0 if j['feasible'] is True and j['max_length'] > 19.3137084989847 else 1)" ||
+  bad "route within the limit's tolerance: not a feasible plan with the route over the limit's digits"
+"$BIN" view "$tmp/edge.json" --out "$tmp/edge.html" 2>"$tmp/err" || bad "view refuses a plan solve wrote: $(cat "$tmp/err")"
+"$BIN" export "$tmp/edge.json" --waypoints "$tmp/edge.csv" 2>"$tmp/err" || bad "export refuses a plan solve wrote: $(cat "$tmp/err")"
 echo "fleet CLI checks done"
 exit $fail

@@ -306,7 +306,7 @@ void check_totals(const PlanReader& rd, const PlanFile& plan) {
     const PlanTour& tour = plan.tours[t];
     longest = std::max(longest, tour.length);
     slowest = std::max(slowest, tour.time);
-    if (tour.length_limit && tour.length > *tour.length_limit) within = false;
+    if (tour.length_limit && over_length_limit(tour.length, *tour.length_limit)) within = false;
     if (plan.format_version >= 3 && !recorded_equal(tour.time, tour.length / tour.speed))
       throw InputError(fmt::format("{}: tours[{}].time {} is not its length {} over its speed {}", rd.source(), t, tour.time,
                                    tour.length, tour.speed));

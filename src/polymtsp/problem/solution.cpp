@@ -185,8 +185,7 @@ Validation check_length(const Problem& pr, const Tour& t, const solvers::RobotSp
   return {};
 }
 
-// Route lengths within 1e-9 (relative) of the limit pass: the solvers compare the same sums.
-bool over_limit(const Tour& t, const solvers::RobotSpec& rs) { return t.length > rs.max_length * (1 + 1e-9); }
+bool over_limit(const Tour& t, const solvers::RobotSpec& rs) { return over_length_limit(t.length, rs.max_length); }
 
 }  // namespace
 
@@ -215,6 +214,8 @@ Validation validate(const Problem& pr, const Solution& s, int k) {
                 fmt::format("{} tours for {} robots", s.tours.size(), pr.has_fleet() ? pr.fleet().size() : size_t(k)));
   return validate(pr, s, pr.robot_specs(k));
 }
+
+bool over_length_limit(double length, double max_length) { return length > max_length * (1 + 1e-9); }
 
 std::string over_limit_message(const Problem& pr, const Solution& s, const std::vector<solvers::RobotSpec>& fleet,
                                const std::string& unit) {

@@ -72,6 +72,11 @@ Validation validate(const Problem& pr, const Solution& s, const std::vector<solv
 /// The same with pr.robot_specs(k); a tour count other than k is WrongTourCount.
 Validation validate(const Problem& pr, const Solution& s, int k);
 
+/// Whether a route of `length` is over the robot's `max_length` (world units). Lengths within
+/// 1e-9 (relative) of the limit pass: the solvers compare the same sums, rounded differently.
+/// The one rule for validate, over_limit_message, plan.json's "feasible" and its readers.
+bool over_length_limit(double length, double max_length);
+
 /// The first route over its robot's max_length, by how much, for the CLI's exit-3 line:
 /// "robot 2 route 123.4 m exceeds its max_length 100 m by 23.4 m" (world units named `unit`,
 /// omitted when empty), or "" when none is.
