@@ -20,6 +20,7 @@ namespace {
 enum class PolygonFormat { Txt, Wkt };
 
 PolygonFormat format_of(const std::string& out) {
+  if (out == "-") return PolygonFormat::Txt;  // standard output: the project's own format
   const std::string ext = std::filesystem::path(out).extension().string();
   if (ext == ".txt") return PolygonFormat::Txt;
   if (ext == ".wkt") return PolygonFormat::Wkt;
@@ -66,7 +67,8 @@ void add_grid_commands(CLI::App& app, Commands& cmds) {
   auto depot = std::make_shared<std::string>();
   auto* importc = app.add_subcommand("import-grid", "ROS map_server map (YAML + PGM/PNG) -> polygon map file (.txt or .wkt)");
   importc->add_option("MAP", ig->map, "map_server YAML")->required();
-  importc->add_option("--out", ig->out, "write the polygon: MAP.txt (MAP_POINTS) or MAP.wkt ('-': standard output)")->required();
+  importc->add_option("--out", ig->out, "write the polygon: MAP.txt (MAP_POINTS) or MAP.wkt ('-': standard output, MAP_POINTS)")
+      ->required();
   importc->add_option("--png", ig->png, "draw the polygon over the grid (PNG)");
   add_integer(importc, "--width", ig->width, 100, 8000, "picture width in pixels")->default_str("1000");
   importc->add_option("--depot", *depot, "X,Y (metres, map frame): keep the free component holding it (default: the largest)");

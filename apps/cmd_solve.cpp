@@ -4,6 +4,7 @@
 
 #include <fmt/ranges.h>
 
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -235,8 +236,10 @@ int cmd_solve(SolveOptions& so) {
     outs.set(png_id, viz::render_picture(with_base(viz::plan_scene(pr, p.solution, title), pb), viz::ImageFormat::Png, so.width));
   outs.commit();
   if (!so.quiet) {
-    fmt::print(report, "{} {} k={} n={} seed={}: L = {:.4f}  CE = {:.4f}  CQ = {:.4f}  lower bound = {:.4f}\n", pr.name(),
-               so.solver, so.robots, pr.goal_count(), so.seed, p.max_length, p.total_length, p.cq, p.lower_bound);
+    // Four decimals, or 5 significant digits for the lengths of maps smaller than that.
+    auto len = [](double x) { return x == 0 || std::abs(x) >= 0.1 ? fmt::format("{:.4f}", x) : fmt::format("{:.4e}", x); };
+    fmt::print(report, "{} {} k={} n={} seed={}: L = {}  CE = {}  CQ = {:.4f}  lower bound = {}\n", pr.name(), so.solver,
+               so.robots, pr.goal_count(), so.seed, len(p.max_length), len(p.total_length), p.cq, len(p.lower_bound));
     fmt::print(report, "  {} iterations ({}), time {:.3f} s after {:.3f} s preprocessing\n", p.iterations,
                solvers::status_name(p.status), p.time_s, pr.preprocessing_seconds());
     if (pr.fleet_is_special())

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <new>
 #include <string>
+#include <string_view>
 
 #include "cli_common.hpp"
 #include "cmd_bench.hpp"
@@ -32,6 +33,21 @@ std::string help_hint(const CLI::App& app) {
   return "polymtsp --help";
 }
 
+// An empty value ("--out $UNSET", "--fleet=") is refused before parsing: most options would take
+// it for "not given" and go on without the file the user meant.
+void refuse_empty_arguments(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg.size() > 2 && arg.starts_with("--") && arg.ends_with("="))
+      throw InputError(fmt::format("{}: empty value", arg.substr(0, arg.size() - 1)));
+    if (!arg.empty()) continue;
+    const std::string_view prev = i > 1 ? std::string_view(argv[i - 1]) : std::string_view();
+    if (prev.size() > 1 && prev[0] == '-' && !(prev[1] >= '0' && prev[1] <= '9') && prev.find('=') == std::string_view::npos)
+      throw InputError(fmt::format("{}: empty value", prev));
+    throw InputError(fmt::format("command-line argument {} is empty", i));
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -49,6 +65,7 @@ int main(int argc, char** argv) {
 
   int status = 0;
   try {
+    refuse_empty_arguments(argc, argv);
     app.parse(argc, argv);  // numeric options throw InputError from here
     for (const auto& c : cmds)
       if (c.sub->parsed()) status = c.run();

@@ -432,3 +432,17 @@ TEST(Problem, ProgressReportsEveryStageOnceInOrder) {
       EXPECT_EQ(row, first_city_row);
   }
 }
+
+// Messages that compare two values print as many digits as tell them apart (at least 6).
+TEST(Messages, FormatApartTellsCloseValuesApart) {
+  EXPECT_EQ(problem::format_apart(19.31370849898476, 19.3137), "19.31371");
+  EXPECT_EQ(problem::format_apart(19.3137, 19.31370849898476), "19.3137");
+  EXPECT_EQ(problem::format_apart(15.9999999, 16), "15.9999999");
+  EXPECT_EQ(problem::format_apart(16, 15.9999999), "16");
+  EXPECT_EQ(problem::format_apart(2.0, 3.0), "2");
+  EXPECT_EQ(problem::format_apart(1.0, 1.0), "1");
+  // Neighbouring doubles need all 17 digits.
+  const double x = 0.1, y = std::nextafter(0.1, 1.0);
+  EXPECT_NE(problem::format_apart(x, y), problem::format_apart(y, x));
+  EXPECT_EQ(std::stod(problem::format_apart(y, x)), y);
+}

@@ -43,5 +43,20 @@ while IFS='|' read -r file cmd expected; do
   left=$(ls -A "$tmp/outputs")
   if [[ -n "$left" ]]; then echo "FAIL $file: partial output written: $left"; fail=1; rm -rf "${tmp:?}/outputs"; fi
 done < "$DIR/EXPECTED"
+# Empty arguments, which EXPECTED's space-separated commands cannot spell ("--out $UNSET"): refused
+# before anything runs, naming the option.
+# (Run from the scratch folder, so that a file written to the working directory shows too.)
+ABSBIN=$(cd "$(dirname "$BIN")" && pwd)/$(basename "$BIN")
+for opt in --out --png --fleet --speeds --depot; do
+  n=$((n+1))
+  mkdir -p "$tmp/outputs"
+  (cd "$tmp/outputs" && timeout 10 "$ABSBIN" solve "$ABSDIR/three_cities.txt" -k 1 "$opt" "" >"$tmp/out" 2>"$tmp/err")
+  rc=$?
+  got=$(cat "$tmp/err")
+  want="polymtsp: error: $opt: empty value"
+  if [[ $rc -ne 2 || "$got" != "$want" ]]; then printf 'FAIL empty %s: exit %s\n  want: %s\n  got:  %s\n' "$opt" "$rc" "$want" "$got"; fail=1; fi
+  left=$(ls -A "$tmp/outputs")
+  if [[ -n "$left" ]]; then echo "FAIL empty $opt: output written: $left"; fail=1; rm -rf "${tmp:?}/outputs"; fi
+done
 echo "$n bad-input cases checked"
 exit $fail

@@ -12,6 +12,10 @@ grep -q '^POLYGON ((' "$tmp/small.wkt" || fail "no WKT polygon"
 [[ -s "$tmp/small.png" ]] || fail "no picture"
 "$BIN" info "$tmp/small.wkt" | grep -q '^holes      0$' || fail "the written WKT does not read back"
 "$BIN" info "$BAD/grid_small.yaml" --json | grep -q '"grid":{' || fail "info --json has no grid fields"
+# --out -: the MAP_POINTS text on standard output (the report goes to stderr), as --out X.txt writes it.
+"$BIN" import-grid "$BAD/grid_small.yaml" --out "$tmp/small.txt" >/dev/null || fail "import-grid --out small.txt"
+"$BIN" import-grid "$BAD/grid_small.yaml" --out - >"$tmp/stdout.txt" 2>"$tmp/log" || fail "import-grid --out -: $(cat "$tmp/log")"
+cmp -s "$tmp/small.txt" "$tmp/stdout.txt" || fail "import-grid --out - differs from --out small.txt"
 
 ROS="$DATA/ros-maps"
 if [[ ! -f "$ROS/depot.yaml" ]]; then echo "SKIPPED: shared data absent ($ROS)"; exit 0; fi

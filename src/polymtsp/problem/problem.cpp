@@ -211,6 +211,14 @@ double memory_limit_mb() {
   return 4096.0;
 }
 
+std::string format_apart(double x, double other) {
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::string a = fmt::format("{:.{}g}", x, digits);
+    if (a != fmt::format("{:.{}g}", other, digits)) return a;
+  }
+  return fmt::format("{}", x);
+}
+
 std::string format_megabytes(double mb) { return mb >= 100 ? fmt::format("{:.0f}", mb) : fmt::format("{:.3g}", mb); }
 
 std::string over_memory_limit(double limit_mb) {
@@ -452,11 +460,12 @@ void check_fleet_limits(const Problem& pr) {
     }
     if (best_excess <= 0) continue;
     const Point at = pr.oracle_points()[g] + pr.origin();
-    throw InputError(fmt::format(
-        "{} at ({}, {}) is out of every robot's reach: the shortest route through it alone is {:.6g} for {}, above its "
-        "max_length {:.6g}",
-        city_name(pr.input(), static_cast<size_t>(pr.input_index(g))), at.x, at.y, best_need,
-        pr.robot_label(static_cast<int>(best)), fleet[best].max_length));
+    throw InputError(
+        fmt::format("{} at ({}, {}) is out of every robot's reach: the shortest route through it alone is {} for {}, above its "
+                    "max_length {}",
+                    city_name(pr.input(), static_cast<size_t>(pr.input_index(g))), at.x, at.y,
+                    format_apart(best_need, fleet[best].max_length), pr.robot_label(static_cast<int>(best)),
+                    format_apart(fleet[best].max_length, best_need)));
   }
 }
 
@@ -510,6 +519,12 @@ Problem Problem::from_input(ProblemInput in, const ProblemOptions& opt) {
   const double radius = opt.robot_radius.value_or(in.robot_radius);
   if (!(std::isfinite(radius) && radius >= 0))
     throw InputError(fmt::format("--robot-radius must be a finite number >= 0, got {}", radius));
+  // An instance has no obstacles to inflate: the radius would be ignored without a word.
+  if (!in.has_map && radius > 0)
+    throw InputError(
+        fmt::format("--robot-radius {} applies to maps, whose obstacles the robots keep clear of; {} is an "
+                    "instance without obstacles",
+                    radius, in.source.empty() ? std::string("the input") : in.source));
   check_cities(in);
   const DepotChoice dc = resolve_depot(in, opt);
   Problem pr;

@@ -171,6 +171,10 @@ double memory_limit_mb();
 /// A memory figure for messages: whole MB from 100 MB on, else 3 significant digits ("1.38"; a
 /// 1.38 MB need then no longer reads "about 1 MB" against a limit of 1 MB).
 std::string format_megabytes(double mb);
+/// x in 6 significant digits, or as many more as tell it apart from `other` (up to the shortest
+/// exact form), for messages that compare two values: "route 19.3137085 exceeds its max_length
+/// 19.3137084", not "19.3137 exceeds 19.3137".
+std::string format_apart(double x, double other);
 
 /// "above the limit of L MB (set POLYMTSP_MEMORY_LIMIT_MB to change it)": the end of every
 /// memory refusal.

@@ -222,8 +222,9 @@ std::string over_limit_message(const Problem& pr, const Solution& s, const std::
   for (size_t r = 0; r < s.tours.size() && r < fleet.size(); ++r)
     if (over_limit(s.tours[r], fleet[r])) {
       const std::string u = unit.empty() ? "" : " " + unit;
-      return fmt::format("{} route {:.6g}{} exceeds its max_length {:.6g}{} by {:.6g}{}", pr.robot_label(static_cast<int>(r)),
-                         s.tours[r].length, u, fleet[r].max_length, u, s.tours[r].length - fleet[r].max_length, u);
+      const double len = s.tours[r].length, limit = fleet[r].max_length;
+      return fmt::format("{} route {}{} exceeds its max_length {}{} by {:.6g}{}", pr.robot_label(static_cast<int>(r)),
+                         format_apart(len, limit), u, format_apart(limit, len), u, len - limit, u);
     }
   return "";
 }
