@@ -588,8 +588,7 @@ Problem Problem::from_points(const std::vector<Point>& cities, const ProblemOpti
 
 void check_fleet_fits(const Problem& pr) {
   if (pr.has_fleet() && static_cast<int>(pr.fleet().size()) > pr.goal_count())
-    throw InputError(fmt::format("the fleet has {} robots, more than the {} goals (every robot gets at least one)",
-                                 pr.fleet().size(), pr.goal_count()));
+    throw InputError(fmt::format("the fleet has {} robots, more than the {} goals", pr.fleet().size(), pr.goal_count()));
 }
 
 }  // namespace polymtsp::problem
