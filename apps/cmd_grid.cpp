@@ -52,6 +52,7 @@ int cmd_import_grid(const ImportGridOptions& o) {
   outs.set(out_id, text);
   if (outs.enabled(png_id)) outs.set(png_id, viz::render_grid_picture(g, o.width));
   outs.commit();
+  if (o.quiet) return 0;
   std::FILE* report = outs.uses_stdout() ? stderr : stdout;
   const grid::GridReport& r = g.report;
   fmt::print(report,
@@ -70,6 +71,7 @@ void add_grid_commands(CLI::App& app, Commands& cmds) {
   importc->add_option("--out", ig->out, "write the polygon: MAP.txt (MAP_POINTS) or MAP.wkt ('-': standard output, MAP_POINTS)")
       ->required();
   importc->add_option("--png", ig->png, "draw the polygon over the grid (PNG)");
+  importc->add_flag("--quiet,-q", ig->quiet, "print nothing on success (warnings still)");
   add_integer(importc, "--width", ig->width, 100, 8000, "picture width in pixels")->default_str("1000");
   importc->add_option("--depot", *depot, "X,Y (metres, map frame): keep the free component holding it (default: the largest)");
   add_grid_options(importc, ig->grid);

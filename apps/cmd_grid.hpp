@@ -9,15 +9,16 @@
 namespace polymtsp::cli {
 
 struct ImportGridOptions {
-  std::string map;   ///< the map_server YAML
-  std::string out;   ///< .txt (MAP_POINTS) or .wkt
-  std::string png;   ///< optional picture
-  int width = 1000;  ///< picture width, pixels
+  std::string map;     ///< the map_server YAML
+  std::string out;     ///< .txt (MAP_POINTS) or .wkt
+  std::string png;     ///< optional picture
+  int width = 1000;    ///< picture width, pixels
+  bool quiet = false;  ///< no summary (warnings still go to stderr)
   grid::GridOptions grid;
 };
 
 /// Imports, validates the polygon as a Domain, writes the outputs (all or none) and prints a
-/// summary (on stdout, or stderr when an output is stdout). Throws InputError for bad input or outputs.
+/// summary unless quiet (on stdout, or stderr when an output is stdout). Throws InputError for bad input or outputs.
 int cmd_import_grid(const ImportGridOptions& o);
 
 /// Registers `import-grid`.

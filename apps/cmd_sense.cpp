@@ -21,6 +21,7 @@ struct SenseOptions {
   std::string out, svg, png;
   std::string component = "all";
   bool check = false;
+  bool quiet = false;  // no summary (warnings still go to stderr)
   int samples = 100000;
   uint64_t seed = 1;
   int width = 1000;
@@ -186,7 +187,7 @@ int cmd_sense(const std::string& path, const SenseOptions& so, const CommonOptio
   if (outs.enabled(svg_id)) outs.set(svg_id, viz::render_picture(sc, viz::ImageFormat::Svg, so.width));
   if (outs.enabled(png_id)) outs.set(png_id, viz::render_picture(sc, viz::ImageFormat::Png, so.width));
   outs.commit();
-  fmt::print(report, "{}", summary);  // only once the files are really there
+  if (!so.quiet) fmt::print(report, "{}", summary);  // only once the files are really there
   return 0;
 }
 
@@ -200,6 +201,7 @@ void add_sense_commands(CLI::App& app, Commands& cmds) {
   sense->add_option("MAP", *path, "map file (with --check: a problem file whose cities are the locations)")->required();
   add_real(sense, "--range", sen->range, RealRange::Positive, "visibility range d in world units (> 0)")->required();
   sense->add_option("--out", sen->out, "write the problem (MAP_POINTS_CITY_POINTS) here ('-': standard output)");
+  sense->add_flag("--quiet,-q", sen->quiet, "print nothing on success (warnings still)");
   sense
       ->add_option("--component", sen->component,
                    "free-space components to cover when the robot radius splits W: all (default; warns, since solve "

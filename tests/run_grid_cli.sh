@@ -16,6 +16,12 @@ grep -q '^POLYGON ((' "$tmp/small.wkt" || fail "no WKT polygon"
 "$BIN" import-grid "$BAD/grid_small.yaml" --out "$tmp/small.txt" >/dev/null || fail "import-grid --out small.txt"
 "$BIN" import-grid "$BAD/grid_small.yaml" --out - >"$tmp/stdout.txt" 2>"$tmp/log" || fail "import-grid --out -: $(cat "$tmp/log")"
 cmp -s "$tmp/small.txt" "$tmp/stdout.txt" || fail "import-grid --out - differs from --out small.txt"
+# -q: the same files, nothing printed (import-grid and sense, as solve).
+"$BIN" import-grid "$BAD/grid_small.yaml" --out "$tmp/quiet.txt" -q >"$tmp/log" 2>&1 || fail "import-grid -q"
+[[ ! -s "$tmp/log" ]] || fail "import-grid -q printed: $(cat "$tmp/log")"
+cmp -s "$tmp/small.txt" "$tmp/quiet.txt" || fail "import-grid -q wrote another polygon"
+"$BIN" sense "$tmp/small.txt" --range 5 --out "$tmp/sensed.txt" -q >"$tmp/log" 2>&1 || fail "sense -q: $(cat "$tmp/log")"
+[[ ! -s "$tmp/log" && -s "$tmp/sensed.txt" ]] || fail "sense -q printed or wrote nothing: $(cat "$tmp/log")"
 
 ROS="$DATA/ros-maps"
 if [[ ! -f "$ROS/depot.yaml" ]]; then echo "SKIPPED: shared data absent ($ROS)"; exit 0; fi
