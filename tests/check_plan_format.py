@@ -51,9 +51,14 @@ def expected_headings(path):
     return out
 
 
-def kinds_of(tour):
-    n = len(tour["path"])
-    return ["start" if i == 0 else "end" if i == n - 1 else "goal" if g >= 0 else "via"
+def is_open(plan, tour):
+    """A fleet's open route (version 3, end null) ends at its last goal."""
+    return plan.get("format_version", 1) >= 3 and tour.get("end") is None
+
+
+def kinds_of(plan, tour):
+    n, open_route = len(tour["path"]), is_open(plan, tour)
+    return ["start" if i == 0 else "end" if i == n - 1 and not open_route else "goal" if g >= 0 else "via"
             for i, g in enumerate(tour["path_goal"])]
 
 
@@ -71,8 +76,15 @@ def check_plan_semantics(name, plan):
         for i, g in flagged:
             if g < len(tour["goals"]) and tour["path"][i] != tour["goals"][g]:
                 fail(where, f"path[{i}] {tour['path'][i]} is not goals[{g}] {tour['goals'][g]}")
-        if tour["path"][0] != plan["depot"] or tour["path"][-1] != plan["depot"]:
-            fail(where, "path does not start and end at the depot")
+        # Version 3 (a fleet): from the robot's start to its end, or to its last goal when open.
+        v3 = plan.get("format_version", 1) >= 3
+        start = tour["start"] if v3 else plan["depot"]
+        if is_open(plan, tour):
+            end = tour["goals"][-1] if tour["goals"] else start
+        else:
+            end = tour["end"] if v3 else plan["depot"]
+        if tour["path"][0] != start or tour["path"][-1] != end:
+            fail(where, f"path runs from {tour['path'][0]} to {tour['path'][-1]}, not from {start} to {end}")
 
 
 def check_csv(name, plan, path):
@@ -94,7 +106,7 @@ def check_csv(name, plan, path):
         pts = [[float(row["x"]), float(row["y"])] for row in mine]
         if pts != tour["path"]:
             fail(where, "points differ from the plan's path")
-        if [row["kind"] for row in mine] != kinds_of(tour):
+        if [row["kind"] for row in mine] != kinds_of(plan, tour):
             fail(where, "kinds differ from the plan's path_goal")
         goals = [row for row in mine if row["kind"] == "goal"]
         if [[float(g["x"]), float(g["y"])] for g in goals] != tour["goals"]:
@@ -147,13 +159,27 @@ def check_nav2_yaml(name, plan, path):
             if not heading_ok(2 * math.atan2(q["z"], q["w"]), want, 1e-9):
                 fail(where, f"pose {i}: yaw does not point to the next pose")
         gi = rob["goal_indices"]
-        if gi != [i for i, k in enumerate(kinds_of(tour)) if k == "goal"]:
+        if gi != [i for i, k in enumerate(kinds_of(plan, tour)) if k == "goal"]:
             fail(where, "goal_indices differ from the plan's path_goal")
         goal_pts = [[poses[i]["pose"]["position"]["x"], poses[i]["pose"]["position"]["y"]] for i in gi]
         if goal_pts != tour["goals"]:
             fail(where, "goal poses differ from the plan's goals (coordinates or order)")
         if abs(rob["length"] - tour["length"]) > 1e-9 * max(1, tour["length"]):
             fail(where, "length differs from the tour's")
+        check_fleet_fields(where, plan, tour, rob)
+
+
+def check_fleet_fields(where, plan, tour, fields):
+    """A fleet's plan (version 3) gives each robot's name (when it has one), speed and time."""
+    if plan.get("format_version", 1) >= 3:
+        want = {"speed": tour["speed"], "time": tour["time"]}
+        if isinstance(tour["robot"], str):
+            want["name"] = tour["robot"]
+        got = {k: fields[k] for k in ("name", "speed", "time") if k in fields}
+        if got != want:
+            fail(where, f"fleet fields {got}, the plan says {want}")
+    elif any(k in fields for k in ("name", "speed", "time")):
+        fail(where, "fleet fields in the waypoints of a plan without a fleet")
 
 
 def check_geojson(name, plan, path):
@@ -179,6 +205,7 @@ def check_geojson(name, plan, path):
             fail(where, "goal Points differ from the plan's goals")
         if [f["properties"]["input_index"] for f in goals] != tour["cities"]:
             fail(where, "goal input_index differs from the plan's cities")
+        check_fleet_fields(where, plan, tour, lines[r]["properties"])
     depots = [f for f in feats if f["properties"].get("kind") == "depot"]
     if len(depots) != 1 or depots[0]["geometry"]["coordinates"] != plan["depot"]:
         fail(path, "not one depot Point at the plan's depot")
@@ -190,7 +217,7 @@ def schema_rejects(validator, name, plan):
         "no goals": lambda p: p["tours"][0].pop("goals"),
         "no map_sha256": lambda p: p.pop("map_sha256"),
         "bad map_sha256": lambda p: p.__setitem__("map_sha256", "ABC"),
-        "format_version 3": lambda p: p.__setitem__("format_version", 3),
+        "format_version 4": lambda p: p.__setitem__("format_version", 4),
         "path_goal -2": lambda p: p["tours"][0]["path_goal"].__setitem__(0, -2),
         "depot of 3 numbers": lambda p: p.__setitem__("depot", [1, 2, 3]),
     }

@@ -37,6 +37,8 @@ plan square_k2_scaled "$SQUARE" -k 2 --scale 2 --depot 2,2
 plan tiny_k1 "$TINY" -k 1
 plan tiny_k3_genius "$TINY" -k 3 --solver genius-quality
 plan tiny_center_k2 "$TINY" -k 2 --depot center
+plan wh_fleet "$WH" --fleet "$SRC/data/fleet_example.json" --iterations 100
+plan wh_fleet_unnamed "$WH" -k 2 --starts "1,1;29,1" --ends open --iterations 100
 # solve --waypoints .yaml / .geojson directly equals export's.
 "$BIN" solve "$WH" -k 3 --solver som-cc --no-time -q --waypoints "$tmp/direct.yaml" || bad "solve --waypoints .yaml exit $?"
 cmp -s "$tmp/direct.yaml" "$tmp/wh_somcc_k3.yaml" || bad "solve's nav2 YAML differs from export's"

@@ -143,8 +143,15 @@ std::string nav2_yaml_text(const problem::PlanFile& plan, const std::vector<std:
     y << YAML::Null;
   y << YAML::Key << "robots" << YAML::Value << YAML::BeginSeq;
   for (size_t r = 0; r < robots.size(); ++r) {
+    const problem::PlanTour& t = plan.tours[r];
     y << YAML::BeginMap << YAML::Key << "robot" << YAML::Value << r;
+    // A fleet's plan (version 3): the robot's name (for its namespace), speed and route time.
+    if (!t.robot_name.empty()) y << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << t.robot_name;
     y << YAML::Key << "length" << YAML::Value << real(robots[r].back().length);
+    if (plan.format_version >= 3) {
+      y << YAML::Key << "speed" << YAML::Value << real(t.speed);
+      y << YAML::Key << "time" << YAML::Value << real(t.time);
+    }
     std::vector<size_t> goals;
     for (size_t i = 0; i < robots[r].size(); ++i)
       if (robots[r][i].kind == WaypointKind::Goal) goals.push_back(i);
@@ -164,9 +171,16 @@ std::string geojson_text(const problem::PlanFile& plan, const std::vector<std::v
   for (size_t r = 0; r < robots.size(); ++r) {
     J line = J::array();
     for (const Waypoint& w : robots[r]) line.push_back({w.p.x, w.p.y});
-    features.push_back({{"type", "Feature"},
-                        {"geometry", {{"type", "LineString"}, {"coordinates", line}}},
-                        {"properties", {{"kind", "route"}, {"robot", r}, {"length", robots[r].back().length}}}});
+    J props = {{"kind", "route"}, {"robot", r}};
+    const problem::PlanTour& t = plan.tours[r];
+    if (!t.robot_name.empty()) props["name"] = t.robot_name;  // a fleet's plan: as in the nav2 YAML
+    props["length"] = robots[r].back().length;
+    if (plan.format_version >= 3) {
+      props["speed"] = t.speed;
+      props["time"] = t.time;
+    }
+    features.push_back(
+        {{"type", "Feature"}, {"geometry", {{"type", "LineString"}, {"coordinates", line}}}, {"properties", props}});
   }
   for (size_t r = 0; r < robots.size(); ++r)
     for (const Waypoint& w : robots[r])
