@@ -33,17 +33,24 @@ std::string help_hint(const CLI::App& app) {
   return "polymtsp --help";
 }
 
+// An option of some command named `name` ("--out", "-k") that takes a value.
+bool takes_value(const CLI::App& app, std::string_view name) {
+  for (const CLI::App* sub : app.get_subcommands({}))
+    for (const CLI::Option* opt : sub->get_options())
+      if (opt->get_expected_min() > 0 && opt->check_name(std::string(name))) return true;
+  return false;
+}
+
 // An empty value ("--out $UNSET", "--fleet=") is refused before parsing: most options would take
 // it for "not given" and go on without the file the user meant.
-void refuse_empty_arguments(int argc, char** argv) {
+void refuse_empty_arguments(const CLI::App& app, int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
-    if (arg.size() > 2 && arg.starts_with("--") && arg.ends_with("="))
-      throw InputError(fmt::format("{}: empty value", arg.substr(0, arg.size() - 1)));
+    const size_t eq = arg.find('=');
+    if (arg.starts_with("--") && eq != std::string_view::npos && eq > 2 && eq + 1 == arg.size())
+      throw InputError(fmt::format("{}: empty value", arg.substr(0, eq)));
     if (!arg.empty()) continue;
-    const std::string_view prev = i > 1 ? std::string_view(argv[i - 1]) : std::string_view();
-    if (prev.size() > 1 && prev[0] == '-' && !(prev[1] >= '0' && prev[1] <= '9') && prev.find('=') == std::string_view::npos)
-      throw InputError(fmt::format("{}: empty value", prev));
+    if (i > 1 && takes_value(app, argv[i - 1])) throw InputError(fmt::format("{}: empty value", argv[i - 1]));
     throw InputError(fmt::format("command-line argument {} is empty", i));
   }
 }
@@ -65,7 +72,7 @@ int main(int argc, char** argv) {
 
   int status = 0;
   try {
-    refuse_empty_arguments(argc, argv);
+    refuse_empty_arguments(app, argc, argv);
     app.parse(argc, argv);  // numeric options throw InputError from here
     for (const auto& c : cmds)
       if (c.sub->parsed()) status = c.run();

@@ -45,5 +45,9 @@ python3 -c "import json,sys; j=json.load(open('$tmp/edge.json')); sys.exit(0 if 
   bad "route within the limit's tolerance: not a feasible plan with the route over the limit's digits"
 "$BIN" view "$tmp/edge.json" --out "$tmp/edge.html" 2>"$tmp/err" || bad "view refuses a plan solve wrote: $(cat "$tmp/err")"
 "$BIN" export "$tmp/edge.json" --waypoints "$tmp/edge.csv" 2>"$tmp/err" || bad "export refuses a plan solve wrote: $(cat "$tmp/err")"
+# The up-front refusal of unreachable goals follows the same rule: each goal 8 units from the
+# start, a limit 1e-13 below that, two open robots: a plan within the tolerance, not a refusal.
+"$BIN" solve "$tmp/sq.txt" --starts "1,1;1,1" --ends open --max-length 7.9999999999999 --no-time -q --out "$tmp/edge2.json" 2>"$tmp/err" ||
+  bad "goals within the limit's tolerance refused: $(cat "$tmp/err")"
 echo "fleet CLI checks done"
 exit $fail

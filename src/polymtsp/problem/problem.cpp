@@ -15,6 +15,7 @@
 #include "polymtsp/geometry/geos_context.hpp"
 #include "polymtsp/geometry/local_frame.hpp"
 #include "polymtsp/paths/geodesic_oracle.hpp"
+#include "polymtsp/problem/solution.hpp"
 
 namespace polymtsp::problem {
 
@@ -443,22 +444,26 @@ void check_fleet_limits(const Problem& pr) {
   const auto& fleet = pr.fleet();
   for (size_t r = 0; r < fleet.size(); ++r) {
     const double need = solvers::route_length(pr.oracle(), fleet[r], {}) * pr.scale();
-    if (need > fleet[r].max_length)
-      throw InputError(fmt::format("{}: the shortest route from its start to its end is {:.6g}, above its max_length {:.6g}",
-                                   pr.robot_label(static_cast<int>(r)), need, fleet[r].max_length));
+    // (over_length_limit: the rule the plans are judged by, so nothing it would pass is refused.)
+    if (over_length_limit(need, fleet[r].max_length))
+      throw InputError(fmt::format("{}: the shortest route from its start to its end is {}, above its max_length {}",
+                                   pr.robot_label(static_cast<int>(r)), format_apart(need, fleet[r].max_length),
+                                   format_apart(fleet[r].max_length, need)));
   }
   for (int g = 1; g <= pr.goal_count() && !fleet.empty(); ++g) {
     double best_excess = INFINITY, best_need = 0;
     size_t best = 0;
+    bool reachable = false;
     for (size_t r = 0; r < fleet.size(); ++r) {
       const double need = solvers::route_length(pr.oracle(), fleet[r], {g}) * pr.scale();
+      reachable = reachable || !over_length_limit(need, fleet[r].max_length);
       if (need - fleet[r].max_length < best_excess) {
         best_excess = need - fleet[r].max_length;
         best_need = need;
         best = r;
       }
     }
-    if (best_excess <= 0) continue;
+    if (reachable) continue;
     const Point at = pr.oracle_points()[g] + pr.origin();
     throw InputError(
         fmt::format("{} at ({}, {}) is out of every robot's reach: the shortest route through it alone is {} for {}, above its "
@@ -522,7 +527,7 @@ Problem Problem::from_input(ProblemInput in, const ProblemOptions& opt) {
   // An instance has no obstacles to inflate: the radius would be ignored without a word.
   if (!in.has_map && radius > 0)
     throw InputError(
-        fmt::format("--robot-radius {} applies to maps, whose obstacles the robots keep clear of; {} is an "
+        fmt::format("robot radius {} applies to maps, whose obstacles the robots keep clear of; {} is an "
                     "instance without obstacles",
                     radius, in.source.empty() ? std::string("the input") : in.source));
   check_cities(in);
