@@ -185,8 +185,6 @@ Validation check_length(const Problem& pr, const Tour& t, const solvers::RobotSp
   return {};
 }
 
-bool over_limit(const Tour& t, const solvers::RobotSpec& rs) { return over_length_limit(t.length, rs.max_length); }
-
 }  // namespace
 
 Validation validate(const Problem& pr, const Solution& s, const std::vector<solvers::RobotSpec>& fleet) {
@@ -202,7 +200,7 @@ Validation validate(const Problem& pr, const Solution& s, const std::vector<solv
     if (Validation v = check_length(pr, t, fleet[r], r); !v.ok()) return v;
   }
   for (size_t r = 0; r < s.tours.size(); ++r)
-    if (over_limit(s.tours[r], fleet[r]))
+    if (over_length_limit(s.tours[r].length, fleet[r].max_length))
       return fail(ValidationStatus::OverLengthLimit,
                   fmt::format("tour {} length {} exceeds its max_length {}", r, s.tours[r].length, fleet[r].max_length));
   return {};
@@ -220,7 +218,7 @@ bool over_length_limit(double length, double max_length) { return length > max_l
 std::string over_limit_message(const Problem& pr, const Solution& s, const std::vector<solvers::RobotSpec>& fleet,
                                const std::string& unit) {
   for (size_t r = 0; r < s.tours.size() && r < fleet.size(); ++r)
-    if (over_limit(s.tours[r], fleet[r])) {
+    if (over_length_limit(s.tours[r].length, fleet[r].max_length)) {
       const std::string u = unit.empty() ? "" : " " + unit;
       const double len = s.tours[r].length, limit = fleet[r].max_length;
       return fmt::format("{} route {}{} exceeds its max_length {}{} by {:.6g}{}", pr.robot_label(static_cast<int>(r)),
