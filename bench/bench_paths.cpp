@@ -88,23 +88,62 @@ static void BM_NodeCityApprox(benchmark::State& state, const char* rel) {
 }
 BENCHMARK_CAPTURE(BM_NodeCityApprox, rus01_2331v, "maps/iron-harvest/rus01.txt");
 
-static void BM_NodeCityNear(benchmark::State& state, const char* rel) {
-  // Late-epoch situation: the node is close to the city (within 1 % of the map size).
-  static QueryFixture* f = nullptr;
-  static std::vector<paths::Node> near;
-  if (!f) {
-    f = new QueryFixture(rel);
-    for (int c = 0; c < 570; ++c) near.push_back(f->g.move_toward_city(f->nodes[c], c, 0.99));
+// Late-epoch situation: nodes close to their cities (moved 99 % of the way towards city c from a
+// random node), shared by the benchmarks of one map.
+struct NearFixture {
+  QueryFixture q;
+  std::vector<paths::Node> near;  // near[c]: a node near city c
+  explicit NearFixture(const char* rel) : q(rel) {
+    for (int c = 0; c < 570; ++c) near.push_back(q.g.move_toward_city(q.nodes[c], c, 0.99));
   }
+};
+static const NearFixture& near_fixture(const char* rel) {
+  static NearFixture* f = nullptr;  // every benchmark below uses the same map
+  if (!f) f = new NearFixture(rel);
+  return *f;
+}
+
+static void BM_NodeCityNear(benchmark::State& state, const char* rel) {
+  const NearFixture& f = near_fixture(rel);
   size_t i = 0;
   for (auto _ : state) {
     const int c = static_cast<int>(i % 570);
-    benchmark::DoNotOptimize(f->g.node_city(near[c], c));
+    benchmark::DoNotOptimize(f.q.g.node_city(f.near[c], c));
     ++i;
   }
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK_CAPTURE(BM_NodeCityNear, rus01_2331v, "maps/iron-harvest/rus01.txt");
+
+// The cheapest complete SOM move (issue 16 item 1's floor): a node near its city, which it sees
+// from its cell, moved mu = 0.6 of the way (path query, the point on the segment, its cell).
+static void BM_MoveNear(benchmark::State& state, const char* rel) {
+  const NearFixture& f = near_fixture(rel);
+  size_t i = 0;
+  for (auto _ : state) {
+    const int c = static_cast<int>(i % 570);
+    benchmark::DoNotOptimize(f.q.g.move_toward_city(f.near[c], c, 0.6));
+    ++i;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_MoveNear, rus01_2331v, "maps/iron-harvest/rus01.txt");
+
+// The cheapest SOM-nm ring-edge query: two nodes near the same city (the second moved half of
+// the rest of the way), one seeing the other.
+static void BM_NodeNodeNear(benchmark::State& state, const char* rel) {
+  const NearFixture& f = near_fixture(rel);
+  std::vector<paths::Node> further;
+  for (int c = 0; c < 570; ++c) further.push_back(f.q.g.move_toward_city(f.near[c], c, 0.5));
+  size_t i = 0;
+  for (auto _ : state) {
+    const int c = static_cast<int>(i % 570);
+    benchmark::DoNotOptimize(f.q.g.node_node(f.near[c], further[c]));
+    ++i;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_NodeNodeNear, rus01_2331v, "maps/iron-harvest/rus01.txt");
 
 static void BM_PointCityExact(benchmark::State& state, const char* rel) {
   static QueryFixture* f = nullptr;
