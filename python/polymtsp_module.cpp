@@ -204,6 +204,8 @@ polymtsp::Plan plan_interruptibly(const polymtsp::Problem& pr, polymtsp::PlanReq
 
 PyPlan py_plan(const ProblemPtr& pr, int robots, const std::string& solver, uint64_t seed, std::optional<double> time_limit,
                const py::object& params) {
+  // pybind11 passes None as an empty holder.
+  if (!pr) throw py::type_error("plan(): problem must be a polymtsp.Problem, got None");
   polymtsp::PlanRequest rq;
   rq.robots = robots;
   rq.solver = solver;
@@ -220,7 +222,15 @@ PyPlan py_plan(const ProblemPtr& pr, int robots, const std::string& solver, uint
 
 // Sensing locations of a map file, as `polymtsp sense MAP --range D --out F` places them: every
 // free-space component after inflation by the robot radius, coordinates as the file holds them.
+// A file name from Python: a str may hold NUL, where the operating system's name would end (a
+// silently shorter name, another file).
+const std::string& checked_path(const std::string& path, const char* field) {
+  if (path.find('\0') != std::string::npos) throw polymtsp::InputError(field, "contains a NUL byte, which no file name can");
+  return path;
+}
+
 py::array_t<double> py_sense(const std::string& path, double range, std::optional<double> robot_radius, uint64_t seed) {
+  checked_path(path, "map");
   if (!(std::isfinite(range) && range > 0))
     throw polymtsp::InputError("range", "must be a positive number (world units), got " + std::to_string(range));
   std::vector<Point> locations;
@@ -276,6 +286,8 @@ void bind_problem(py::module_& m) {
              std::optional<std::string> cities, int threads, const py::object& fleet, const py::object& solvers,
              std::optional<double> exact_field_limit) {
             const auto opt = problem_options(robot_radius, scale, depot, threads, fleet, solvers, exact_field_limit);
+            checked_path(path, "path");
+            if (cities) checked_path(*cities, "cities");
             return build_problem([&] { return polymtsp::io::load_problem(path, opt, cities); });
           },
           py::arg("path"), py::kw_only(), py::arg("robot_radius") = py::none(), py::arg("scale") = py::none(),

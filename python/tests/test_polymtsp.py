@@ -161,6 +161,21 @@ def test_bad_problems_raise_value_error(tmp_path):
         polymtsp.Problem.from_file(missing)
     with pytest.raises(ValueError, match="^range must be a positive number"):
         polymtsp.sense(TWO_ROOMS, range=0)
+    # A NaN or infinite depot corrupted memory in plan() (instance) or while building (map).
+    depot_msg = r"^depot \(nan, 1\) has a non-finite or huge coordinate \(limit 1e\+15 map units\)$"
+    with pytest.raises(ValueError, match=depot_msg):
+        polymtsp.Problem.from_points(GOALS, depot=(float("nan"), 1))
+    with pytest.raises(ValueError, match=depot_msg):
+        polymtsp.Problem.from_polygon(BORDER, [], GOALS, depot=(float("nan"), 1))
+    with pytest.raises(ValueError, match=r"^depot \(inf, 1\) has a non-finite or huge coordinate"):
+        polymtsp.Problem.from_points(GOALS, depot=(float("inf"), 1))
+    # A str holding NUL would name a shorter, other file.
+    with pytest.raises(ValueError, match="^path contains a NUL byte, which no file name can$"):
+        polymtsp.Problem.from_file(WAREHOUSE + "\0junk")
+    with pytest.raises(ValueError, match="^map contains a NUL byte, which no file name can$"):
+        polymtsp.sense(TWO_ROOMS + "\0", range=2)
+    with pytest.raises(TypeError, match=r"^plan\(\): problem must be a polymtsp.Problem, got None$"):
+        polymtsp.plan(None, 2)
 
 
 def test_solvers_choose_the_field_layout():

@@ -257,6 +257,11 @@ DepotChoice resolve_depot(const ProblemInput& in, const ProblemOptions& opt) {
   dc.point = opt.depot_point - in.origin;
   if (dc.rule == DepotRule::InputCity && (dc.city < 0 || dc.city >= static_cast<int>(in.cities.size())))
     throw InputError(fmt::format("--depot city:{} does not exist ({} cities, 0-based)", dc.city, in.cities.size()));
+  // As for the cities: a NaN or far depot point would poison the geometry (and, on an instance,
+  // the solvers' arithmetic: a depot at 1e300 overflowed the squared lengths).
+  if (dc.rule == DepotRule::Point && !(geometry::acceptable_coordinates(dc.given) && geometry::acceptable_coordinates(dc.point)))
+    throw InputError(fmt::format("depot ({}, {}) has a non-finite or huge coordinate (limit {:g} map units)", dc.given.x,
+                                 dc.given.y, geometry::kMaxCoordinate));
   return dc;
 }
 
