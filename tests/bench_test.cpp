@@ -184,6 +184,14 @@ TEST(Suite, RefusesBadNumbersBeforeRunning) {
                polymtsp::InputError);
   // The same suite with fewer trials is fine.
   EXPECT_NO_THROW(parse(suite_text(R"("k": [2, 3, 4, 5, 6, 7, 8, 9, 10], "trials": 100)", R"(["som-cc"])")));
+  // k nested 10^5 deep overflowed the stack while the message printed it; now one short line.
+  try {
+    parse(suite_text(R"("k": )" + std::string(100000, '[') + std::string(100000, ']')));
+    ADD_FAILURE() << "deep k accepted";
+  } catch (const polymtsp::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("got an array of 1"), std::string::npos) << e.what();
+    EXPECT_LT(std::string(e.what()).size(), 200u) << e.what();
+  }
 }
 
 TEST(Suite, ShardSpecIsExactlyIOverN) {

@@ -10,6 +10,7 @@
 #include "polymtsp/geometry/error.hpp"
 #include "polymtsp/plan.hpp"
 #include "polymtsp/problem/fleet.hpp"
+#include "polymtsp/problem/json_fields.hpp"
 #include "polymtsp/problem/plan_json.hpp"
 #include "polymtsp/problem/problem.hpp"
 #include "polymtsp/problem/solution.hpp"
@@ -85,6 +86,27 @@ TEST(FleetJson, RefusesBadFieldsNamingThem) {
             "fleet.json: robots[0].max_length must be a positive number or null (no limit), got 0");
   EXPECT_EQ(fleet_error(R"({"robot": []})"), R"(fleet.json: unknown field "robot" (known: robots))");
   EXPECT_EQ(fleet_error("[1]"), R"(fleet.json: the fleet must be a JSON object {"robots": [...]})");
+  // A value nested 10^5 deep: the message described it by dump(), whose recursion overflowed the
+  // stack (a hostile-input sweep); now it names its kind, in one short line.
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  EXPECT_EQ(fleet_error(R"({"robots": [{"speed": )" + deep + "}]}"),
+            "fleet.json: robots[0].speed must be a positive finite number, got an array of 1");
+  EXPECT_EQ(fleet_error(R"({"robots": [{"start": [[[1, 2]]]}]})"),
+            "fleet.json: robots[0].start must be [x, y] (2 numbers), got [[[1,2]]]");
+}
+
+TEST(JsonDescribe, ShowsSmallValuesAndNamesLargeOnes) {
+  using nlohmann::json;
+  EXPECT_EQ(polymtsp::json_describe(json::parse(R"([1, "x"])")), R"([1,"x"])");
+  EXPECT_EQ(polymtsp::json_describe(json(3.5)), "3.5");
+  EXPECT_EQ(polymtsp::json_describe(json::parse("[[[[1]]]]")), "[[[[1]]]]");            // 4 levels: shown
+  EXPECT_EQ(polymtsp::json_describe(json::parse("[[[[[1]]]]]")), "an array of 1");      // 5: named
+  EXPECT_EQ(polymtsp::json_describe(json(std::vector<int>(40, 7))), "an array of 40");  // > 32 values
+  EXPECT_EQ(polymtsp::json_describe(json::parse(R"({"a": 1, "b": [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13]})")),
+            R"({"a":1,"b":[1,2,3,4,5,6,7,8,9,10,11,12,1...)");  // cut to 40 characters
+  EXPECT_EQ(polymtsp::json_describe(json(std::string(500, 'a'))), "a string of 500 bytes");
+  const json deep = json::parse(std::string(100000, '[') + std::string(100000, ']'));
+  EXPECT_EQ(polymtsp::json_describe(deep), "an array of 1");
 }
 
 TEST(FleetJson, ReadsEveryField) {
@@ -320,7 +342,7 @@ TEST(FleetPlanJson, Version3RoundTripsTheFleetFields) {
             "p: tours[1].robot must be a name or 1 (the tour's index), got 0");
   EXPECT_EQ(with([](nlohmann::json& b) { b.erase("feasible"); }), "p: feasible is missing");
   EXPECT_EQ(with([](nlohmann::json& b) { b["tours"][0]["speed"] = 0; }), "p: tours[0].speed must be a number > 0, got 0");
-  EXPECT_EQ(with([](nlohmann::json& b) { b["tours"][0]["time"] = "x"; }), "p: tours[0].time must be a number >= 0, got a string");
+  EXPECT_EQ(with([](nlohmann::json& b) { b["tours"][0]["time"] = "x"; }), "p: tours[0].time must be a number >= 0, got \"x\"");
   // Over its limit: feasible false.
   Fleet g = f;
   g.robots[1].max_length = s.tours[1].length * 0.999;

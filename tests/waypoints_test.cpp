@@ -152,9 +152,9 @@ TEST(PlanJson, Version2GoalFlagsMustBeConsistent) {
   EXPECT_EQ(message(R"({"cities":[5],"length":4,"path":[[0,0],[2,0],[0,0]],"goals":[[2,1]],"path_goal":[-1,0,-1]})"),
             "p: tours[0].path_goal[1] flags goal 0, but tours[0].path[1] is not at tours[0].goals[0]");
   EXPECT_EQ(message(R"({"cities":[5],"length":4,"path":[[0,0],[2,0],[0,0]],"goals":[],"path_goal":[-1,0,-1]})"),
-            "p: tours[0].goals must be an array of 1 points (one per city), got an array of 0");
+            "p: tours[0].goals must be an array of 1 points (one per city), got []");
   EXPECT_EQ(message(R"({"cities":[5],"length":4,"path":[[0,0],[2,0],[0,0]],"goals":[[2,0]],"path_goal":[-1,0]})"),
-            "p: tours[0].path_goal must be an array of 3 integers (one per path point), got an array of 2");
+            "p: tours[0].path_goal must be an array of 3 integers (one per path point), got [-1,0]");
   EXPECT_EQ(message(R"({"cities":[5],"length":4,"path":[[0,0],[2,0],[0,0]],"goals":[[2,0]],"path_goal":[-1,1,-1]})"),
             "p: tours[0].path_goal[1] must be an integer in [-1, 0], got 1");
 }

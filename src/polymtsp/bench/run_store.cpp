@@ -15,6 +15,7 @@
 #include <system_error>
 
 #include "polymtsp/geometry/error.hpp"
+#include "polymtsp/problem/json_fields.hpp"
 
 namespace polymtsp::bench {
 
@@ -203,7 +204,7 @@ std::optional<SuiteRecord> read_suite_record(const fs::path& dir) {
   try {
     const auto j = nlohmann::json::parse(read_all(file));
     if (j.at("format") != kSuiteRecordFormat)
-      throw InputError(fmt::format("{}: unknown format {}", file.string(), j["format"].dump()));
+      throw InputError(fmt::format("{}: unknown format {}", file.string(), json_describe(j["format"])));
     SuiteRecord s;
     s.name = j.at("name").get<std::string>();
     s.source = j.at("source").get<std::string>();

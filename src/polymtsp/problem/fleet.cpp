@@ -101,7 +101,7 @@ class RobotReader {
 
  private:
   [[noreturn]] void fail(const std::string& field, const std::string& expected, const nlohmann::json& got) const {
-    throw InputError(located(source_, fmt::format("{}{} must be {}, got {}", at_, field, expected, got.dump())));
+    throw InputError(located(source_, fmt::format("{}{} must be {}, got {}", at_, field, expected, json_describe(got))));
   }
 
   Point point(const nlohmann::json& j, const std::string& field, const std::string& expected) const {

@@ -9,6 +9,32 @@
 
 namespace polymtsp {
 
+namespace {
+// Whether v has at most `budget` values and `depth` levels of arrays and objects (each value
+// visited costs one unit of budget, so the walk is bounded whatever v holds).
+bool small_json(const nlohmann::json& v, int depth, int& budget) {
+  if (--budget < 0) return false;
+  if (!v.is_structured()) return true;
+  if (depth == 0) return false;
+  for (const auto& child : v)
+    if (!small_json(child, depth - 1, budget)) return false;
+  return true;
+}
+}  // namespace
+
+std::string json_describe(const nlohmann::json& v) {
+  constexpr size_t kShown = 40;
+  int budget = 32;
+  if (v.is_string() && v.get_ref<const std::string&>().size() > 4 * kShown)
+    return fmt::format("a string of {} bytes", v.get_ref<const std::string&>().size());
+  if (small_json(v, 4, budget)) {
+    const std::string s = v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    return s.size() > kShown ? s.substr(0, kShown) + "..." : s;
+  }
+  if (v.is_array()) return fmt::format("an array of {}", v.size());
+  return fmt::format("an object of {} keys", v.size());
+}
+
 int json_int(const nlohmann::json& v, const std::string& what, int lo, int hi) {
   // Range check on the stored 64-bit value before narrowing, so no conversion can overflow.
   if (v.is_number_unsigned()) {
@@ -18,19 +44,19 @@ int json_int(const nlohmann::json& v, const std::string& what, int lo, int hi) {
     const auto i = v.get<int64_t>();
     if (i >= lo && i <= hi) return static_cast<int>(i);
   }
-  throw InputError(fmt::format("{} must be an integer in [{}, {}], got {}", what, lo, hi, v.dump()));
+  throw InputError(fmt::format("{} must be an integer in [{}, {}], got {}", what, lo, hi, json_describe(v)));
 }
 
 uint64_t json_uint64(const nlohmann::json& v, const std::string& what) {
   if (v.is_number_unsigned()) return v.get<uint64_t>();
   if (v.is_number_integer() && v.get<int64_t>() >= 0) return static_cast<uint64_t>(v.get<int64_t>());
-  throw InputError(fmt::format("{} must be a non-negative integer, got {}", what, v.dump()));
+  throw InputError(fmt::format("{} must be a non-negative integer, got {}", what, json_describe(v)));
 }
 
 double json_number(const nlohmann::json& v, const std::string& what) {
-  if (!v.is_number()) throw InputError(fmt::format("{} must be a number, got {}", what, v.dump()));
+  if (!v.is_number()) throw InputError(fmt::format("{} must be a number, got {}", what, json_describe(v)));
   const double d = v.get<double>();  // int64/uint64 -> double is always defined (may round)
-  if (!std::isfinite(d)) throw InputError(fmt::format("{} must be finite, got {}", what, v.dump()));
+  if (!std::isfinite(d)) throw InputError(fmt::format("{} must be finite, got {}", what, json_describe(v)));
   return d;
 }
 

@@ -24,6 +24,13 @@ uint64_t json_uint64(const nlohmann::json& v, const std::string& what);
 /// Any finite JSON number (integer or float).
 double json_number(const nlohmann::json& v, const std::string& what);
 
+/// A JSON value as an error message shows it after "got": the value itself, cut to 40 characters
+/// ("[1,\"x\"]", "3.5", "\"north\""), when it is small (at most 4 levels and 32 values deep);
+/// otherwise its kind and size ("an array of 100000", "an object of 3 keys", "a string of 5000
+/// bytes"). Never walks more of the value than that, so a value nested 10^5 deep (which dump()
+/// would recurse through to a stack overflow) gives a one-line message.
+std::string json_describe(const nlohmann::json& v);
+
 /// The first key of object `obj` that is not in `known` (none when all are): readers refuse it,
 /// each in its own words, instead of ignoring a misspelt or newer field.
 std::optional<std::string> unknown_key(const nlohmann::json& obj, std::initializer_list<const char*> known);

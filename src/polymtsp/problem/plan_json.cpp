@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "polymtsp/geometry/error.hpp"
+#include "polymtsp/problem/json_fields.hpp"
 #include "polymtsp/text/sha256.hpp"
 #include "polymtsp/text/utf8.hpp"
 #include "polymtsp/version.hpp"
@@ -129,7 +130,7 @@ class PlanReader {
   const std::string& source() const { return source_; }
 
   [[noreturn]] void fail(const std::string& where, const std::string& expected, const nlohmann::json& got) const {
-    throw InputError(fmt::format("{}: {} must be {}, got {}", source_, where, expected, describe(got)));
+    throw InputError(fmt::format("{}: {} must be {}, got {}", source_, where, expected, json_describe(got)));
   }
 
   const nlohmann::json& field(const nlohmann::json& obj, const std::string& where, const char* name) const {
@@ -171,12 +172,6 @@ class PlanReader {
   }
 
  private:
-  static std::string describe(const nlohmann::json& j) {
-    if (j.is_array()) return fmt::format("an array of {}", j.size());
-    if (j.is_object()) return "an object";
-    if (j.is_string()) return "a string";
-    return j.dump();  // number, boolean or null: short, and the value itself is the best hint
-  }
   std::string source_;
 };
 

@@ -65,7 +65,7 @@ nlohmann::json checked_value(const ParamSpec& p, const nlohmann::json& v) {
     }
     case ParamType::Choice:
       if (v.is_string() && std::find(p.choices.begin(), p.choices.end(), v.get<std::string>()) != p.choices.end()) return v;
-      throw InputError(fmt::format("unknown {} {} ({})", p.key, v.dump(), fmt::join(p.choices, " or ")));
+      throw InputError(fmt::format("unknown {} {} ({})", p.key, json_describe(v), fmt::join(p.choices, " or ")));
   }
   return v;
 }

@@ -40,15 +40,11 @@ std::string colour_hex(int i) {
 }
 
 // Optional fields of fleet plans (issue 14): absent is fine, present must be well formed.
-std::string describe(const json& j) {
-  std::string s = j.dump();
-  return s.size() > 40 ? s.substr(0, 40) + "..." : s;
-}
 std::optional<double> optional_time(const json& obj, const char* key, const std::string& where, const std::string& source) {
   const auto it = obj.find(key);
   if (it == obj.end() || it->is_null()) return std::nullopt;
   if (!it->is_number() || !std::isfinite(it->get<double>()) || it->get<double>() < 0)
-    throw InputError(fmt::format("{}: {}{} must be a finite number >= 0, got {}", source, where, key, describe(*it)));
+    throw InputError(fmt::format("{}: {}{} must be a finite number >= 0, got {}", source, where, key, json_describe(*it)));
   return it->get<double>();
 }
 std::optional<Point> optional_point(const json& obj, const char* key, const std::string& where, const std::string& source) {
@@ -56,7 +52,7 @@ std::optional<Point> optional_point(const json& obj, const char* key, const std:
   if (it == obj.end() || it->is_null()) return std::nullopt;
   if (!it->is_array() || it->size() != 2 || !(*it)[0].is_number() || !(*it)[1].is_number() ||
       !std::isfinite((*it)[0].get<double>()) || !std::isfinite((*it)[1].get<double>()))
-    throw InputError(fmt::format("{}: {}{} must be [x, y] (2 finite numbers), got {}", source, where, key, describe(*it)));
+    throw InputError(fmt::format("{}: {}{} must be [x, y] (2 finite numbers), got {}", source, where, key, json_describe(*it)));
   return Point{(*it)[0].get<double>(), (*it)[1].get<double>()};
 }
 
@@ -68,19 +64,20 @@ constexpr int kFramesVersion = 1;
 double finite_field(const json& obj, const char* key, const std::string& where, const std::string& source) {
   const auto it = obj.find(key);
   if (it == obj.end() || !it->is_number() || !std::isfinite(it->get<double>()))
-    throw InputError(
-        fmt::format("{}: {}{} must be a finite number, got {}", source, where, key, it == obj.end() ? "nothing" : describe(*it)));
+    throw InputError(fmt::format("{}: {}{} must be a finite number, got {}", source, where, key,
+                                 it == obj.end() ? "nothing" : json_describe(*it)));
   return it->get<double>();
 }
 
 std::vector<Point> ring_from_json(const json& j, const std::string& where, const std::string& source) {
-  if (!j.is_array()) throw InputError(fmt::format("{}: {} must be an array of [x, y] nodes, got {}", source, where, describe(j)));
+  if (!j.is_array())
+    throw InputError(fmt::format("{}: {} must be an array of [x, y] nodes, got {}", source, where, json_describe(j)));
   std::vector<Point> ring;
   for (size_t k = 0; k < j.size(); ++k) {
     const json& p = j[k];
     if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number() || !std::isfinite(p[0].get<double>()) ||
         !std::isfinite(p[1].get<double>()))
-      throw InputError(fmt::format("{}: {}[{}] must be [x, y] (2 finite numbers), got {}", source, where, k, describe(p)));
+      throw InputError(fmt::format("{}: {}[{}] must be [x, y] (2 finite numbers), got {}", source, where, k, json_describe(p)));
     ring.push_back({p[0].get<double>(), p[1].get<double>()});
   }
   return ring;
@@ -96,20 +93,20 @@ void check_keys(const json& obj, std::initializer_list<const char*> known, const
 
 Frame frame_from_json(const json& e, size_t i, const std::string& source) {
   const std::string where = fmt::format("epochs[{}].", i);
-  if (!e.is_object()) throw InputError(fmt::format("{}: epochs[{}] must be an object, got {}", source, i, describe(e)));
+  if (!e.is_object()) throw InputError(fmt::format("{}: epochs[{}] must be an object, got {}", source, i, json_describe(e)));
   check_keys(e, {"epoch", "gain", "error", "rings"}, fmt::format("epochs[{}]", i), source);
   Frame f;
   const auto ep = e.find("epoch");
   if (ep == e.end() || !ep->is_number_integer() || ep->get<int64_t>() < 0 || ep->get<int64_t>() > INT32_MAX)
-    throw InputError(
-        fmt::format("{}: {}epoch must be an integer >= 0, got {}", source, where, ep == e.end() ? "nothing" : describe(*ep)));
+    throw InputError(fmt::format("{}: {}epoch must be an integer >= 0, got {}", source, where,
+                                 ep == e.end() ? "nothing" : json_describe(*ep)));
   f.epoch = static_cast<int>(ep->get<int64_t>());
   f.gain = finite_field(e, "gain", where, source);
   f.error = finite_field(e, "error", where, source);
   const auto rings = e.find("rings");
   if (rings == e.end() || !rings->is_array() || rings->empty())
     throw InputError(fmt::format("{}: {}rings must be a non-empty array (one ring per robot), got {}", source, where,
-                                 rings == e.end() ? "nothing" : describe(*rings)));
+                                 rings == e.end() ? "nothing" : json_describe(*rings)));
   for (size_t r = 0; r < rings->size(); ++r)
     f.rings.push_back(ring_from_json((*rings)[r], fmt::format("{}rings[{}]", where, r), source));
   return f;
@@ -487,15 +484,15 @@ Frames frames_from_json(const std::string& text, const std::string& source) {
   if (!doc.is_object()) throw InputError(fmt::format("{}: must be a JSON object (frames.json of solve --frames)", source));
   if (doc.value("format", json()) != kFramesFormat)
     throw InputError(fmt::format("{}: format must be \"{}\", got {}", source, kFramesFormat,
-                                 doc.contains("format") ? describe(doc["format"]) : "nothing"));
+                                 doc.contains("format") ? json_describe(doc["format"]) : "nothing"));
   if (doc.value("version", json()) != kFramesVersion)
     throw InputError(fmt::format("{}: version must be {}, got {}", source, kFramesVersion,
-                                 doc.contains("version") ? describe(doc["version"]) : "nothing"));
+                                 doc.contains("version") ? json_describe(doc["version"]) : "nothing"));
   check_keys(doc, {"format", "version", "epochs"}, "", source);
   const auto epochs = doc.find("epochs");
   if (epochs == doc.end() || !epochs->is_array() || epochs->empty())
-    throw InputError(
-        fmt::format("{}: epochs must be a non-empty array, got {}", source, epochs == doc.end() ? "nothing" : describe(*epochs)));
+    throw InputError(fmt::format("{}: epochs must be a non-empty array, got {}", source,
+                                 epochs == doc.end() ? "nothing" : json_describe(*epochs)));
   Frames f;
   f.source = source;
   for (size_t i = 0; i < epochs->size(); ++i) f.epochs.push_back(frame_from_json((*epochs)[i], i, source));
