@@ -316,6 +316,40 @@ void check_totals(const PlanReader& rd, const PlanFile& plan) {
                                  within ? "every tour is within its length_limit" : "a tour is over its length_limit"));
 }
 
+// Every input city but the depot's in exactly one tour (docs/PLAN_FORMAT.md), when the plan
+// records how many there are; and the recorded total length is the tours' sum.
+void read_coverage(const PlanReader& rd, const nlohmann::json& j, PlanFile& plan) {
+  if (const auto it = j.find("total_length"); it != j.end()) {
+    const double total = rd.number(*it, "total_length", "a number >= 0", 0);
+    double sum = 0;
+    for (const PlanTour& t : plan.tours) sum += t.length;
+    if (!recorded_equal(total, sum))
+      throw InputError(fmt::format("{}: total_length {} is not the sum of the tour lengths {}", rd.source(), total, sum));
+  }
+  const auto it = j.find("cities");
+  if (it == j.end()) return;
+  plan.cities = static_cast<int>(rd.integer(*it, "cities", 1, std::numeric_limits<int>::max()));
+  if (const auto d = j.find("depot_input_city"); d != j.end() && !d->is_null())
+    plan.depot_input_city = static_cast<int>(rd.integer(*d, "depot_input_city", 0, plan.cities - 1));
+  std::vector<int> tour_of(static_cast<size_t>(plan.cities), -1);
+  for (size_t t = 0; t < plan.tours.size(); ++t)
+    for (size_t i = 0; i < plan.tours[t].cities.size(); ++i) {
+      const int c = plan.tours[t].cities[i];
+      const std::string at = fmt::format("tours[{}].cities[{}]", t, i);
+      if (c >= plan.cities)
+        throw InputError(
+            fmt::format("{}: {} is {}, but the plan has {} cities (0 to {})", rd.source(), at, c, plan.cities, plan.cities - 1));
+      if (plan.depot_input_city == c)
+        throw InputError(fmt::format("{}: {} is {}, the depot (depot_input_city), which no tour visits", rd.source(), at, c));
+      if (tour_of[c] >= 0)
+        throw InputError(fmt::format("{}: {}: city {} is already in tours[{}]", rd.source(), at, c, tour_of[c]));
+      tour_of[c] = static_cast<int>(t);
+    }
+  for (int c = 0; c < plan.cities; ++c)
+    if (tour_of[c] < 0 && plan.depot_input_city != c)
+      throw InputError(fmt::format("{}: city {} (of cities = {}) is in no tour", rd.source(), c, plan.cities));
+}
+
 }  // namespace
 
 PlanFile plan_from_json(const std::string& text, const std::string& source) {
@@ -364,6 +398,7 @@ PlanFile plan_from_json(const nlohmann::json& j, const std::string& source) {
   }
   if (plan.format_version < 3) plan.max_time = plan.max_length;
   check_totals(rd, plan);
+  read_coverage(rd, j, plan);
   return plan;
 }
 

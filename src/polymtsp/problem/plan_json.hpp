@@ -70,6 +70,10 @@ struct PlanFile {
   std::optional<std::string> map_sha256;  ///< its SHA-256 (64 lowercase hex digits); none: not recorded
   double robot_radius = 0;                ///< world units
   std::string world_unit = kDefaultWorldUnit;
+  // Recorded by every writer, read when present (checked: every city but the depot's is in
+  // exactly one tour, and total_length is the sum of the tour lengths):
+  int cities = -1;                      ///< input cities of the problem; -1: not recorded
+  std::optional<int> depot_input_city;  ///< the input city that is the depot, if one is
 };
 
 /// Reads plan.json strictly: valid JSON, an object holding solver (string), robots (integer
