@@ -15,6 +15,7 @@
 #include "polymtsp/geometry/geos_context.hpp"
 #include "polymtsp/geometry/local_frame.hpp"
 #include "polymtsp/io/map_file.hpp"
+#include "polymtsp/problem/problem_input.hpp"
 #include "polymtsp/text/sha256.hpp"
 
 namespace polymtsp::io {
@@ -240,7 +241,7 @@ MapFile parse_simple(const std::vector<Section>& secs, const Parser& P) {
       const auto t = tokens(s.body[0].text);
       if (t.size() != 1 || s.body.size() != 1) P.fail(s.body[0].number, "[SCALE] must hold exactly one number");
       m.scale = P.number(t[0], s.body[0].number);
-      if (!(m.scale > 0)) P.fail(s.body[0].number, fmt::format("scale must be positive, got {}", m.scale));
+      if (!problem::acceptable_scale(m.scale)) P.fail(s.body[0].number, "scale " + problem::scale_rule(m.scale));
     } else if (s.name == "BORDER" || s.name == "OBSTACLE") {
       require_nonempty(s, P);
       Ring r;
@@ -303,7 +304,7 @@ MapFile parse_map_points(const std::vector<Section>& secs, const Parser& P) {
           P.fail(l.number, fmt::format("unsupported FORMAT={} (expected MAP_POINTS or MAP_POINTS_CITY_POINTS)", val));
         if (key == "SCALE") {
           m.scale = P.number(val, l.number);
-          if (!(m.scale > 0)) P.fail(l.number, fmt::format("scale must be positive, got {}", m.scale));
+          if (!problem::acceptable_scale(m.scale)) P.fail(l.number, "scale " + problem::scale_rule(m.scale));
         }
         if (key == "NAME") m.name = val;
         if (key == "UNITS") {

@@ -373,8 +373,10 @@ PlanFile plan_from_json(const nlohmann::json& j, const std::string& source) {
   plan.depot = rd.point(rd.field(j, "", "depot"), "depot");
   plan.max_length = rd.number(rd.field(j, "", "max_length"), "max_length", "a number >= 0", 0);
   // Version 1 writers always wrote scale, but the version 1 reader did not need it.
-  if (plan.format_version >= 2 || j.contains("scale"))
+  if (plan.format_version >= 2 || j.contains("scale")) {
     plan.scale = rd.number(rd.field(j, "", "scale"), "scale", "a number > 0", std::numeric_limits<double>::min());
+    if (!acceptable_scale(plan.scale)) throw InputError(fmt::format("{}: scale {}", source, scale_rule(plan.scale)));
+  }
   if (plan.format_version >= 2) read_provenance(rd, j, plan);
   const auto& tours = rd.array(rd.field(j, "", "tours"), "tours", "an array of tours");
   if (tours.size() != static_cast<size_t>(plan.robots))

@@ -520,8 +520,7 @@ double Problem::diagonal() const { return env_ ? extent().diagonal() : std::max(
 Problem Problem::from_input(ProblemInput in, const ProblemOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   if (opt.scale) {
-    if (!(*opt.scale > 0) || !std::isfinite(*opt.scale))
-      throw InputError(fmt::format("--scale must be a positive number, got {}", *opt.scale));
+    if (!acceptable_scale(*opt.scale)) throw InputError("--scale " + scale_rule(*opt.scale));
     in.scale = *opt.scale;
   }
   if (!(opt.exact_field_limit >= 0))

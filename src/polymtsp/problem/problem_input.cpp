@@ -8,6 +8,10 @@
 
 namespace polymtsp::problem {
 
+std::string scale_rule(double scale) {
+  return fmt::format("must be in [{:g}, {:g}] (world units per map unit), got {}", kMinScale, kMaxScale, scale);
+}
+
 std::string city_name(const ProblemInput& in, size_t i) {
   return in.source.empty() ? fmt::format("cities[{}]", i) : fmt::format("city {}", i);
 }

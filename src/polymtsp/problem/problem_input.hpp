@@ -12,6 +12,17 @@
 
 namespace polymtsp::problem {
 
+/// World units per map unit accepted everywhere (map files, --scale, plans, Python): [1e-9, 1e9],
+/// from nanometres to a million kilometres per map unit. Beyond that, world lengths of a map near
+/// the coordinate limit (1e15) overflow to infinity (a plan then records null lengths) or
+/// underflow, and pictures cannot draw a scale bar.
+inline constexpr double kMinScale = 1e-9;
+inline constexpr double kMaxScale = 1e9;
+inline bool acceptable_scale(double scale) { return scale >= kMinScale && scale <= kMaxScale; }
+/// The rule as messages state it, after the field's name: "must be in [1e-09, 1e+09] (world
+/// units per map unit), got 0".
+std::string scale_rule(double scale);
+
 using geometry::Point;
 
 /// Raw, unvalidated content of a problem (Problem validates it). Coordinates are in the local
