@@ -209,7 +209,7 @@ void add_sense_commands(CLI::App& app, Commands& cmds) {
                    "units)")
       ->capture_default_str();
   sense->add_flag("--check", sen->check, "check the coverage of the file's cities instead of placing");
-  add_integer(sense, "--samples", sen->samples, 1, kIntMax, "random points for --check")->default_str("100000");
+  add_integer(sense, "--samples", sen->samples, 1, sensing::kMaxCheckSamples, "random points for --check")->default_str("100000");
   add_integer(sense, "--seed", sen->seed, uint64_t{0}, kSeedMax, "random seed")->default_str("1");
   sense->add_option("--svg", sen->svg, "picture of locations and coverage (SVG)");
   sense->add_option("--png", sen->png, "picture of locations and coverage (PNG)");

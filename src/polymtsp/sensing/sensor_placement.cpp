@@ -494,7 +494,8 @@ PlacementResult place_sensors(const mesh::Environment& env, const PlacementParam
 
 CoverageReport check_coverage(const Components& w, const std::vector<Point>& locs, double range, int samples, uint64_t seed) {
   if (!(std::isfinite(range) && range > 0)) throw InputError(fmt::format("--range must be a positive number, got {}", range));
-  if (samples < 1) throw InputError(fmt::format("--samples must be >= 1, got {}", samples));
+  if (samples < 1 || samples > kMaxCheckSamples)
+    throw InputError(fmt::format("--samples must be in [1, {}], got {}", kMaxCheckSamples, samples));
   if (w.empty()) throw InputError("the free space has no component to check");
   // Bounding box of W: the union of the components' boxes.
   double x0 = w[0]->domain().min_x(), y0 = w[0]->domain().min_y(), x1 = w[0]->domain().max_x(), y1 = w[0]->domain().max_y();

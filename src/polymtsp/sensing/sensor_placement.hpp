@@ -87,6 +87,10 @@ struct CoverageReport {
   std::vector<ComponentCoverage> components;  ///< one per component of W, in the order given
 };
 
+/// Most random points of one check, [1, kMaxCheckSamples]: about 11 s of work on this project's
+/// VM (1e7 take 2.3 s on the warehouse map), the same order as placement's sample limit.
+inline constexpr int kMaxCheckSamples = 50'000'000;
+
 /// Independent check over all of W: `samples` uniformly random points of the union of the
 /// components (own seed), each tested by a segment walk against the locations of its component
 /// within range. A component too small to receive a random point is tested at its
