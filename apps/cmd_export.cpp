@@ -30,6 +30,7 @@ int cmd_export(const std::string& plan_path, const std::string& waypoints) {
   if (waypoints.empty()) throw InputError("export needs --waypoints FILE");
   io::Outputs outs;
   const WaypointsOutput out(outs, waypoints);
+  outs.add_input("the plan", plan_path);
   const problem::PlanFile plan = problem::plan_from_json(io::read_text_file(plan_path), plan_path);
   out.set(outs, plan);
   outs.commit();

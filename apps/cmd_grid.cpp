@@ -36,6 +36,7 @@ int cmd_import_grid(const ImportGridOptions& o) {
   io::Outputs outs;  // checked before any work, written at the end
   const int out_id = outs.add_file("--out", o.out);
   const int png_id = outs.add_file("--png", o.png);
+  outs.add_input("the map", o.map);
   const grid::GridMap g = grid::import_grid_map(io::read_text_file(o.map), o.map, o.grid);
   const io::MapFile m = io::grid_map_file(g, o.map);
   for (const auto& w : m.warnings) fmt::print(stderr, "polymtsp: warning: {}\n", w);

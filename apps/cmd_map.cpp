@@ -140,6 +140,8 @@ int cmd_render(const std::string& path, const std::string& svg, const std::strin
   io::Outputs outs;
   const int svg_id = outs.add_file("--svg", svg);
   const int png_id = outs.add_file("--png", png);
+  outs.add_input("the map", path);
+  outs.add_input("--plan", plan_path);
   std::optional<problem::PlanFile> plan;
   if (!plan_path.empty()) plan = problem::plan_from_json(io::read_text_file(plan_path), plan_path);
   LoadedMap m = load_map(path, co);

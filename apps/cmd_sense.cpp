@@ -72,6 +72,8 @@ int cmd_sense(const std::string& path, const SenseOptions& so, const CommonOptio
   const int out_id = outs.add_file("--out", so.check ? std::string() : so.out);
   const int svg_id = outs.add_file("--svg", so.svg);
   const int png_id = outs.add_file("--png", so.png);
+  outs.add_input("the map", path);
+  outs.add_input("--cities", co.cities.value_or(""));
   std::FILE* report = report_stream(outs);
   std::string summary;
   if (so.check && so.component != "all")

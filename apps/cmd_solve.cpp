@@ -186,6 +186,9 @@ int cmd_solve(SolveOptions& so) {
   const int png_id = outs.add_file("--png", so.png);
   const int frames_id = outs.add_directory("--frames", so.frames);
   const WaypointsOutput waypoints(outs, so.waypoints);
+  outs.add_input("the problem", so.path);
+  outs.add_input("--cities", so.co.cities.value_or(""));
+  outs.add_input("--fleet", so.fleet_file);
   std::FILE* report = report_stream(outs);
   const paths::ProgressFn progress = so.progress || !so.quiet ? preprocess_progress(so.progress) : paths::ProgressFn{};
   io::MapFile file;

@@ -53,6 +53,9 @@ viz::Frames frames_of(const std::string& given) {
 int cmd_view(const ViewArgs& a) {
   io::Outputs outs;
   const int out_id = outs.add_file("--out", a.out);
+  outs.add_input("the plan", a.plan);
+  outs.add_input("--map", a.map);
+  outs.add_input("--frames", a.frames);  // a frames.json file (a directory is no file input)
   const std::string text = io::read_text_file(a.plan);
   nlohmann::json doc;
   try {

@@ -115,5 +115,28 @@ awk '/^iteration/ { b = $5 + 0; if (seen && b > last) exit 1; last = b; seen = 1
 solve --solver som-cc --progress --out p.json 2> err.txt || bad "$CASE: som-cc exit $?"
 grep -q '^epoch  *1  G = ' err.txt || bad "$CASE: no SOM epoch line: $(head -c 300 err.txt)"
 
+CASE="output is an input"  # refused with exit 2, the input left as it was (hostile-input sweep: all exited 0)
+rm -rf ./*
+cp "$MAP" m.txt; ln -s m.txt m_link.txt; ln m.txt m_hard.txt
+solve --out p.json || bad "$CASE: solve exit $?"
+cp p.json p_copy.json
+expect_refused() {  # expect_refused WHAT-IS-NAMED COMMAND...: exit 2 and "is WHAT-IS-NAMED (" in the message
+  local named="$1"; shift
+  "$BIN" "$@" > out.txt 2> err.txt; local rc=$?
+  [[ $rc -eq 2 ]] || bad "$CASE: '$*' exit $rc"
+  grep -q "is $named (.*) of this command: writing it would replace it" err.txt || bad "$CASE: '$*': $(cat err.txt)"
+}
+expect_refused "the problem" solve m.txt -k 2 -q --out m.txt
+expect_refused "the problem" solve m.txt -k 2 -q --svg m_link.txt
+expect_refused "the problem" solve m.txt -k 2 -q --png m_hard.txt
+expect_refused "the map" render m.txt --plan p.json --svg m.txt
+expect_refused "--plan" render m.txt --plan p.json --svg p.json
+expect_refused "the plan" view p.json --map m.txt --out p.json
+expect_refused "--map" view p.json --map m.txt --out m_link.txt
+expect_refused "the map" sense m.txt --range 3 -q --out m_hard.txt
+cmp -s "$MAP" m.txt || bad "$CASE: the map was changed"
+cmp -s p.json p_copy.json || bad "$CASE: the plan was changed"
+rm -rf ./*
+
 [[ $fail -eq 0 ]] && echo "outputs ok"
 exit $fail

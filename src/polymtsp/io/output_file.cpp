@@ -182,7 +182,28 @@ int Outputs::add_file(const std::string& option, const std::string& path) {
   check_parent(label, parent_of(r.path));
   e.kind = Kind::Replace;
   e.key = identity(r.path);
+  if (r.exists) {
+    e.has_inode = true;
+    e.dev = r.st.st_dev;
+    e.ino = r.st.st_ino;
+    check_not_input(e);
+  }
   return add(std::move(e));
+}
+
+void Outputs::check_not_input(const Entry& e) const {
+  for (const Input& in : inputs_)
+    if (e.has_inode && in.dev == e.dev && in.ino == e.ino)
+      fail(label_of(e.option, e.given),
+           fmt::format("is {} ({}) of this command: writing it would replace it", in.what, in.given));
+}
+
+void Outputs::add_input(const std::string& what, const std::string& path) {
+  if (path.empty() || path == "-") return;
+  struct stat st {};
+  if (stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return;  // a reader reports what is wrong
+  inputs_.push_back({what, path, st.st_dev, st.st_ino});
+  for (const Entry& e : entries_) check_not_input(e);
 }
 
 int Outputs::add_directory(const std::string& option, const std::string& path) {

@@ -14,6 +14,8 @@
 //    to the target during the run and are moved into place by commit().
 // Every failure is an InputError "OPTION PATH: reason" (e.g. "--out /dev/full: cannot write (No
 // space left on device)"); the apps turn it into exit status 2.
+#include <sys/types.h>
+
 #include <string>
 #include <vector>
 
@@ -35,6 +37,11 @@ class Outputs {
   /// Registers and checks an output directory (created at commit if missing; files already in
   /// it are kept unless replaced by a file of the same name). Empty path: disabled.
   int add_directory(const std::string& option, const std::string& path);
+  /// Registers an input file of the command (`what` names it in messages: "the map", "--plan"),
+  /// so that no output replaces it: an output that is the same file (symlinks and hard links
+  /// included) is refused, whichever was registered first. Names that do not exist, standard
+  /// input and devices are not inputs that could be lost and are ignored.
+  void add_input(const std::string& what, const std::string& path);
 
   bool enabled(int id) const;
   /// True if some output goes to standard output (so reports must go to stderr).
@@ -62,12 +69,22 @@ class Outputs {
     std::string key;     ///< canonical identity, to refuse two outputs to one file
     std::string content;
     bool has_content = false;
-    std::string temp;  ///< temporary file or directory, once created
+    std::string temp;        ///< temporary file or directory, once created
+    bool has_inode = false;  ///< an existing regular file: dev and ino identify it
+    dev_t dev = 0;
+    ino_t ino = 0;
   };
+  struct Input {
+    std::string what, given;
+    dev_t dev;
+    ino_t ino;
+  };
+  void check_not_input(const Entry& e) const;
   Entry& entry(int id);
   int add(Entry e);
   void remove_temporaries() noexcept;
   std::vector<Entry> entries_;
+  std::vector<Input> inputs_;
   bool committed_ = false;
 };
 
