@@ -78,8 +78,10 @@ int cmd_bench_report(const BenchOptions& bo) {
         "polymtsp: warning: {} of the {} runs of the suite found, {} missing (first: {}); finish them with bench --resume\n",
         sum.expected - sum.missing, sum.expected, sum.missing, sum.first_missing);
   if (sum.duplicates > 0)
-    fmt::print(stderr, "polymtsp: warning: {} runs recorded more than once (first: {}); each is counted once\n", sum.duplicates,
-               sum.first_duplicate);
+    fmt::print(stderr,
+               "polymtsp: warning: {} runs recorded more than once (first: {}); each is counted once, from the first file it is "
+               "found in\n",
+               sum.duplicates, sum.first_duplicate);
   fmt::print("{} runs ({} invalid) over {} problems -> {}\n", sum.runs, sum.invalid, sum.problems, sum.markdown_path);
   return 0;
 }

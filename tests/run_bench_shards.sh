@@ -123,7 +123,7 @@ head -1 "$D/runs-1-of-4.jsonl" >> "$D/runs-4-of-4.jsonl"
 "$BIN" bench-report "$D" --out "$tmp/rep" --no-pictures >/dev/null 2>"$tmp/rep_err"
 cat > "$tmp/want_err" <<EOF
 polymtsp: warning: $((total - 1)) of the $total runs of the suite found, 1 missing (first: $gone); finish them with bench --resume
-polymtsp: warning: 1 runs recorded more than once (first: $twice in $D/runs-1-of-4.jsonl and $D/runs-4-of-4.jsonl); each is counted once
+polymtsp: warning: 1 runs recorded more than once (first: $twice in $D/runs-1-of-4.jsonl and $D/runs-4-of-4.jsonl); each is counted once, from the first file it is found in
 EOF
 diff "$tmp/want_err" "$tmp/rep_err" >/dev/null || fail "bench-report warnings: $(cat "$tmp/rep_err"); wanted: $(cat "$tmp/want_err")"
 "$BIN" bench "$S" --out "$D" --shard 3/4 --resume 2>/dev/null | grep -q ": 1 done now," || fail "resume did not redo the deleted run"

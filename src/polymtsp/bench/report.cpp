@@ -97,6 +97,20 @@ std::optional<Run> parse_run(const std::string& line) {
   return r;
 }
 
+// The figures of a valid run, which every table and picture reads: a line that parses but holds
+// a negative or non-finite one is refused, naming it, like a bad trace (it would turn the means,
+// the best-known column and the PDM into nonsense: L = -5 gave PDM -1534.7).
+void check_run_values(const Run& r) {
+  if (!r.valid) return;
+  const std::pair<const char*, double> figures[] = {
+      {"L", r.L}, {"CE", r.CE}, {"CQ", r.CQ}, {"time_s + prep_s", r.T}, {"max_time", r.max_time}};
+  for (const auto& [name, v] : figures)
+    if (!(std::isfinite(v) && v >= 0))
+      throw InputError(fmt::format("{}: {} must be a finite number >= 0, got {}", r.where, name, v));
+  if (r.CE < r.L * (1 - 1e-9))
+    throw InputError(fmt::format("{}: CE {} (the total length) is below L {} (the longest tour)", r.where, r.CE, r.L));
+}
+
 // Every run of the folders, each key once (the first file it is found in wins), with what the
 // report says about them: hosts, versions, and the completeness counts in `sum`.
 struct RunSet {
@@ -133,6 +147,7 @@ RunSet read_runs(const std::vector<std::string>& dirs, ReportSummary& sum) {
         r->has_trace = r->j.contains("trace");
         r->where = fmt::format("{}:{}", f.string(), numbers[i]);
         r->trace = trace_from_json(r->j, r->where);
+        check_run_values(*r);
         if (!file_of.emplace(r->key, f.string()).second) {  // recorded twice: keep the first
           if (sum.duplicates++ == 0) sum.first_duplicate = fmt::format("{} in {} and {}", r->key, file_of[r->key], f.string());
           rs.repeats.push_back(std::move(*r));
@@ -270,8 +285,9 @@ std::string report_header(const ReportSummary& sum, const RunSet& rs) {
     md += fmt::format("Completeness: {} of the {} runs of the recorded suite are present{}.\n\n", sum.expected - sum.missing,
                       sum.expected, sum.missing ? fmt::format(" ({} missing, first: {})", sum.missing, sum.first_missing) : "");
   if (sum.duplicates)
-    md += fmt::format("{} runs are recorded more than once (first: {}); each is counted once.\n\n", sum.duplicates,
-                      sum.first_duplicate);
+    md += fmt::format(
+        "{} runs are recorded more than once (first: {}); each is counted once, from the first file it is found in.\n\n",
+        sum.duplicates, sum.first_duplicate);
   md += "Times T are mean seconds per run, solve plus the problem's preprocessing (as in the paper). ";
   md +=
       "L_REF is the best longest tour found by any solver for the problem and k; PDM/PDB are the percentage deviations of the "
