@@ -153,8 +153,11 @@ class PlanReader {
   long long integer(const nlohmann::json& j, const std::string& where, long long lo, long long hi) const {
     const std::string expected = fmt::format("an integer in [{}, {}]", lo, hi);
     if (!j.is_number_integer()) fail(where, expected, j);
-    if (j.is_number_unsigned() ? j.get<uint64_t>() > static_cast<uint64_t>(hi)
-                               : j.get<long long>() < lo || j.get<long long>() > hi)
+    // JSON reads non-negative integers as unsigned: both bounds apply to them too (0 passed as a
+    // format_version in [1, 3] before).
+    if (j.is_number_unsigned()
+            ? j.get<uint64_t>() > static_cast<uint64_t>(hi) || (lo > 0 && j.get<uint64_t>() < static_cast<uint64_t>(lo))
+            : j.get<long long>() < lo || j.get<long long>() > hi)
       fail(where, expected, j);
     return j.get<long long>();
   }
