@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "polymtsp/io/output_file.hpp"
+#include "polymtsp/problem/json_fields.hpp"
 #include "polymtsp/problem/plan_json.hpp"
 #include "polymtsp/viz/html_viewer.hpp"
 
@@ -59,8 +60,8 @@ int cmd_view(const ViewArgs& a) {
   const std::string text = io::read_text_file(a.plan);
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error&) {
+    doc = parse_json_document(text);
+  } catch (const InputError&) {
     problem::plan_from_json(text, a.plan);  // throws the reader's own message for bad JSON
     throw;
   }

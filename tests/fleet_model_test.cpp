@@ -95,6 +95,22 @@ TEST(FleetJson, RefusesBadFieldsNamingThem) {
             "fleet.json: robots[0].start must be [x, y] (2 numbers), got [[[1,2]]]");
 }
 
+TEST(JsonDocument, RefusesAKeyTwiceInOneObjectOnly) {
+  // The same key in different objects (nested, or array elements) is fine.
+  EXPECT_EQ(polymtsp::parse_json_document(R"({"a": {"a": 1}, "b": [{"a": 1}, {"a": 2}]})")["b"][1]["a"], 2);
+  auto error = [](const std::string& text) {
+    try {
+      polymtsp::parse_json_document(text);
+    } catch (const polymtsp::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(error(R"({"a": 1, "b": 2, "a": 3})"), R"(key "a" appears twice in one object)");
+  EXPECT_EQ(error(R"({"x": [{"k": 1, "k": 1}]})"), R"(key "k" appears twice in one object)");
+  EXPECT_EQ(error(R"({"a": 1,})").rfind("not valid JSON ([json.exception.parse_error.101]", 0), 0u);
+}
+
 TEST(JsonDescribe, ShowsSmallValuesAndNamesLargeOnes) {
   using nlohmann::json;
   EXPECT_EQ(polymtsp::json_describe(json::parse(R"([1, "x"])")), R"([1,"x"])");

@@ -300,9 +300,9 @@ void check_run_count(const Suite& s, const std::string& path) {
 Suite parse_suite_text(const std::string& text, const std::string& path, const std::string& base_dir) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("{}: not valid JSON ({})", path, e.what()));
+    j = parse_json_document(text);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", path, e.what()));
   }
   if (!j.is_object()) throw InputError(fmt::format("{}: a suite is a JSON object", path));
   const fs::path base(base_dir);

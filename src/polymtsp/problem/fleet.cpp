@@ -135,9 +135,9 @@ class RobotReader {
 Fleet fleet_from_json(const std::string& text, const std::string& source) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(located(source, fmt::format("not valid JSON ({})", e.what())));
+    j = parse_json_document(text);
+  } catch (const InputError& e) {
+    throw InputError(located(source, e.what()));
   }
   if (!j.is_object()) throw InputError(located(source, "the fleet must be a JSON object {\"robots\": [...]}"));
   if (const auto key = unknown_key(j, {"robots"}))

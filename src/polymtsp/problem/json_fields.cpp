@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
+#include <vector>
 
 #include "polymtsp/geometry/error.hpp"
 
@@ -21,6 +23,25 @@ bool small_json(const nlohmann::json& v, int depth, int& budget) {
   return true;
 }
 }  // namespace
+
+nlohmann::json parse_json_document(const std::string& text) {
+  // The keys seen in each open object, innermost last (arrays push nothing: their elements are
+  // values, and an object inside one opens its own set).
+  std::vector<std::set<std::string>> open;
+  auto strict = [&](int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using E = nlohmann::json::parse_event_t;
+    if (event == E::object_start) open.emplace_back();
+    if (event == E::object_end) open.pop_back();
+    if (event == E::key && !open.back().insert(parsed.get<std::string>()).second)
+      throw InputError(fmt::format("key {} appears twice in one object", json_describe(parsed)));
+    return true;
+  };
+  try {
+    return nlohmann::json::parse(text, strict);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("not valid JSON ({})", e.what()));
+  }
+}
 
 std::string json_describe(const nlohmann::json& v) {
   constexpr size_t kShown = 40;

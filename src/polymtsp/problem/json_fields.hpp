@@ -31,6 +31,12 @@ double json_number(const nlohmann::json& v, const std::string& what);
 /// would recurse through to a stack overflow) gives a one-line message.
 std::string json_describe(const nlohmann::json& v);
 
+/// Parses a JSON document (plan, fleet, suite, frames file) strictly: besides malformed JSON
+/// ("not valid JSON (...)"), an object that names a key twice is refused ("key \"depot\" appears
+/// twice in one object"), where the parser would silently keep the last. Throws InputError with
+/// that reason alone; the caller prefixes its file name.
+nlohmann::json parse_json_document(const std::string& text);
+
 /// The first key of object `obj` that is not in `known` (none when all are): readers refuse it,
 /// each in its own words, instead of ignoring a misspelt or newer field.
 std::optional<std::string> unknown_key(const nlohmann::json& obj, std::initializer_list<const char*> known);

@@ -358,9 +358,9 @@ void read_coverage(const PlanReader& rd, const nlohmann::json& j, PlanFile& plan
 PlanFile plan_from_json(const std::string& text, const std::string& source) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("{}: not valid JSON ({})", source, e.what()));
+    j = parse_json_document(text);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", source, e.what()));
   }
   return plan_from_json(j, source);
 }

@@ -477,9 +477,9 @@ std::string frames_json_text(const std::vector<Frame>& epochs) {
 Frames frames_from_json(const std::string& text, const std::string& source) {
   json doc;
   try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(fmt::format("{}: not valid JSON ({})", source, e.what()));
+    doc = parse_json_document(text);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", source, e.what()));
   }
   if (!doc.is_object()) throw InputError(fmt::format("{}: must be a JSON object (frames.json of solve --frames)", source));
   if (doc.value("format", json()) != kFramesFormat)
