@@ -62,9 +62,22 @@ py::array_t<double> to_array(const std::vector<Point>& pts, Point shift = {}) {
 }
 
 // Python objects <-> JSON through the json module: one set of rules (bool stays bool, int int).
-nlohmann::json to_json(const py::handle& obj) {
-  const std::string text = py::module_::import("json").attr("dumps")(obj).cast<std::string>();
-  return nlohmann::json::parse(text);
+// `field` names the argument in errors: NaN and infinities (allow_nan=False: JSON has none),
+// objects json cannot write, and what the C++ parser cannot read back (an int beyond a double's
+// range, a lone surrogate) are ValueErrors naming it, not the JSON library's parse errors.
+nlohmann::json to_json(const py::handle& obj, const std::string& field) {
+  std::string text;
+  try {
+    text = py::module_::import("json").attr("dumps")(obj, py::arg("allow_nan") = false).cast<std::string>();
+  } catch (py::error_already_set& e) {
+    if (!e.matches(PyExc_ValueError) && !e.matches(PyExc_TypeError) && !e.matches(PyExc_OverflowError)) throw;
+    throw polymtsp::InputError(field, "cannot be written as JSON: " + py::str(e.value()).cast<std::string>());
+  }
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception&) {
+    throw polymtsp::InputError(field, "holds a number beyond a double's range or a string with a lone surrogate");
+  }
 }
 py::object from_json(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
@@ -86,7 +99,7 @@ std::vector<std::pair<std::string, nlohmann::json>> solver_runs(const py::object
     } else if (py::isinstance<py::tuple>(item) && py::len(item) == 2 && py::isinstance<py::str>(item[py::int_(0)]) &&
                py::isinstance<py::dict>(item[py::int_(1)])) {
       run.first = item[py::int_(0)].cast<std::string>();
-      run.second = to_json(item[py::int_(1)]);
+      run.second = to_json(item[py::int_(1)], field + " params");
     } else {
       throw polymtsp::InputError(field, "must be a solver name or a (name, params dict) pair");
     }
@@ -114,7 +127,7 @@ polymtsp::ProblemOptions problem_options(std::optional<double> robot_radius, std
   if (!fleet.is_none()) {
     if (!py::isinstance<py::dict>(fleet))
       throw polymtsp::InputError("fleet", "must be a dict like fleet.json ({\"robots\": [...]})");
-    opt.fleet = polymtsp::problem::fleet_from_json(to_json(fleet).dump(), "fleet");
+    opt.fleet = polymtsp::problem::fleet_from_json(to_json(fleet, "fleet").dump(), "fleet");
   }
   if (robot_radius && !(std::isfinite(*robot_radius) && *robot_radius >= 0))
     throw polymtsp::InputError("robot_radius", "must be a finite number >= 0, got " + std::to_string(*robot_radius));
@@ -213,7 +226,7 @@ PyPlan py_plan(const ProblemPtr& pr, int robots, const std::string& solver, uint
   rq.time_limit = time_limit;
   if (!params.is_none()) {
     if (!py::isinstance<py::dict>(params)) throw polymtsp::InputError("params", "must be a dict of solver parameters");
-    rq.params = to_json(params);
+    rq.params = to_json(params, "params");
   }
   return {plan_interruptibly(*pr, rq), pr};
 }

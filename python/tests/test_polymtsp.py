@@ -176,6 +176,13 @@ def test_bad_problems_raise_value_error(tmp_path):
         polymtsp.sense(TWO_ROOMS + "\0", range=2)
     with pytest.raises(TypeError, match=r"^plan\(\): problem must be a polymtsp.Problem, got None$"):
         polymtsp.plan(None, 2)
+    # Values JSON cannot carry name their argument (they raised the JSON library's RuntimeError).
+    with pytest.raises(ValueError, match="^fleet cannot be written as JSON: Out of range float values"):
+        polymtsp.Problem.from_file(WAREHOUSE, fleet={"robots": [{"speed": float("nan")}]})
+    with pytest.raises(ValueError, match="^fleet holds a number beyond a double's range"):
+        polymtsp.Problem.from_file(WAREHOUSE, fleet={"robots": [{"speed": 10**400}]})
+    with pytest.raises(ValueError, match="^fleet cannot be written as JSON: Object of type set"):
+        polymtsp.Problem.from_file(WAREHOUSE, fleet={"robots": [{"name": {1, 2}}]})
 
 
 def test_solvers_choose_the_field_layout():
