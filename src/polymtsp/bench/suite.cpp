@@ -222,27 +222,29 @@ void parse_fleet(ProblemSpec& p, const nlohmann::json& pj, const std::string& wh
 ProblemSpec parse_problem(const nlohmann::json& pj, const std::string& path, const fs::path& base, uint64_t base_seed,
                           std::set<std::string>& names) {
   ProblemSpec p;
-  const std::string where = fmt::format("{}: problem '{}'", path, pj.value("name", std::string("?")));
+  if (!pj.is_object()) throw InputError(fmt::format("{}: every problem must be an object, got {}", path, json_describe(pj)));
+  const std::string where = fmt::format("{}: problem '{}'", path, json_string(pj, "name", path + ": problem name", "?"));
   only_keys(pj, {"name", "map", "instance", "range", "depot", "robot_radius", "set", "k", "fleet", "comment"}, where);
-  p.name = pj.value("name", std::string());
+  p.name = json_string(pj, "name", path + ": problem name");
   if (p.name.empty()) throw InputError(fmt::format("{}: every problem needs a name", path));
   check_name(p.name, "problem name", path);
   if (!names.insert(p.name).second) throw InputError(fmt::format("{}: duplicate problem name '{}'", path, p.name));
   if (pj.contains("map") == pj.contains("instance"))
     throw InputError(fmt::format("{}: give exactly one of 'map' or 'instance'", where));
-  p.path = resolve_path(base, pj.contains("map") ? pj["map"].get<std::string>() : pj["instance"].get<std::string>());
+  const char* file_key = pj.contains("map") ? "map" : "instance";
+  p.path = resolve_path(base, json_string(pj, file_key, where + ": " + file_key));
   if (!file_exists(p.path)) throw InputError(fmt::format("{}: file {} does not exist", where, p.path));
   if (pj.contains("range")) {
     p.range = json_number(pj["range"], where + ": range");
     if (!(*p.range > 0)) throw InputError(fmt::format("{}: range must be > 0", where));
   }
-  p.depot = pj.value("depot", std::string());
+  p.depot = json_string(pj, "depot", where + ": depot");
   check_depot(p.depot, where);
   if (pj.contains("robot_radius")) {
     p.robot_radius = json_number(pj["robot_radius"], where + ": robot_radius");
     if (!(*p.robot_radius >= 0)) throw InputError(fmt::format("{}: robot_radius must be >= 0", where));
   }
-  p.set = pj.value("set", std::string());
+  p.set = json_string(pj, "set", where + ": set");
   if (pj.contains("k")) p.k = k_list(pj["k"], where);
   if (pj.contains("fleet")) parse_fleet(p, pj, where);
   resolve_from_file(p, base_seed, where);
@@ -256,8 +258,8 @@ SolverSpec parse_solver(const nlohmann::json& sj, const std::string& path, std::
     v.solver = sj.get<std::string>();
   } else {
     only_keys(sj, {"name", "solver", "params", "sets", "trials", "comment"}, path + ": solver");
-    v.solver = sj.value("solver", std::string());
-    v.name = sj.value("name", std::string());
+    v.solver = json_string(sj, "solver", path + ": solver");
+    v.name = json_string(sj, "name", path + ": solver name");
     v.params = sj.value("params", nlohmann::json::object());
     if (sj.contains("sets")) {
       v.sets = sj["sets"].get<std::vector<std::string>>();
@@ -310,14 +312,15 @@ Suite parse_suite_text(const std::string& text, const std::string& path, const s
   s.source = path;
   try {
     only_keys(j, {"name", "base_seed", "trials", "k", "time_limit", "problems", "solvers", "best_known_csv", "comment"}, path);
-    s.name = j.value("name", fs::path(path).stem().string());
+    s.name = json_string(j, "name", path + ": name", fs::path(path).stem().string());
+    if (j.contains("name")) check_name(s.name, "suite name", path);  // the default, the file's stem, is any name
     if (j.contains("base_seed")) s.base_seed = json_uint64(j["base_seed"], path + ": base_seed");
     if (j.contains("trials")) s.trials = json_int(j["trials"], path + ": trials", 1, kMaxTrials);
     s.k = k_list(j.value("k", nlohmann::json(3)), path);
     if (j.contains("time_limit")) s.time_limit = json_number(j["time_limit"], path + ": time_limit");
     if (!(s.time_limit > 0)) throw InputError(fmt::format("{}: time_limit must be > 0", path));
     if (j.contains("best_known_csv")) {
-      s.best_known_csv = resolve_path(base, j["best_known_csv"].get<std::string>());
+      s.best_known_csv = resolve_path(base, json_string(j, "best_known_csv", path + ": best_known_csv"));
       if (!file_exists(s.best_known_csv))
         throw InputError(fmt::format("{}: best_known_csv {} does not exist", path, s.best_known_csv));
     }

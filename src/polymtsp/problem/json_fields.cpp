@@ -24,6 +24,13 @@ bool small_json(const nlohmann::json& v, int depth, int& budget) {
 }
 }  // namespace
 
+std::string json_string(const nlohmann::json& obj, const char* key, const std::string& what, const std::string& fallback) {
+  const auto it = obj.find(key);
+  if (it == obj.end()) return fallback;
+  if (!it->is_string()) throw InputError(fmt::format("{} must be a string, got {}", what, json_describe(*it)));
+  return it->get<std::string>();
+}
+
 nlohmann::json parse_json_document(const std::string& text) {
   // The keys seen in each open object, innermost last (arrays push nothing: their elements are
   // values, and an object inside one opens its own set).

@@ -31,6 +31,10 @@ double json_number(const nlohmann::json& v, const std::string& what);
 /// would recurse through to a stack overflow) gives a one-line message.
 std::string json_describe(const nlohmann::json& v);
 
+/// obj[key] when it is a string; `fallback` when obj has no such key; otherwise InputError
+/// "WHAT must be a string, got ..." (`what` names the field, e.g. "s.json: problem 'w': set").
+std::string json_string(const nlohmann::json& obj, const char* key, const std::string& what, const std::string& fallback = "");
+
 /// Parses a JSON document (plan, fleet, suite, frames file) strictly: besides malformed JSON
 /// ("not valid JSON (...)"), an object that names a key twice is refused ("key \"depot\" appears
 /// twice in one object"), where the parser would silently keep the last. Throws InputError with
