@@ -243,7 +243,7 @@ TEST(GridYaml, FieldsAndRefusals) {
       "m.yaml: no 'image' key (a map_server map YAML needs image, resolution, origin, negate, occupied_thresh and free_thresh)");
   EXPECT_EQ(message(yaml_for("m.pgm", "") + "x: [1,\n"), "m.yaml:8: malformed YAML: end of sequence flow not found");
   EXPECT_EQ(message("image: m.pgm\nresolution: 0\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 0.6\nfree_thresh: 0.2\n"),
-            "m.yaml:2: resolution must be > 0 (metres per pixel), got 0");
+            "m.yaml:2: resolution must be in [1e-09, 1e+06] (metres per pixel), got 0");
   EXPECT_EQ(message("image: m.pgm\nresolution: 1\norigin: [0,0]\nnegate: 0\noccupied_thresh: 0.6\nfree_thresh: 0.2\n"),
             "m.yaml:3: origin must be a list [x, y, yaw] (metres, metres, radians)");
   EXPECT_EQ(message("image: m.pgm\nresolution: 1\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 1.5\nfree_thresh: 0.2\n"),

@@ -130,7 +130,12 @@ MapYaml parse_fields(const Fields& f) {
   y.image_path = resolve_image(y.image, f.source());
   const YAML::Node res = f.required("resolution");
   y.resolution = f.number(res, "resolution");
-  if (!(y.resolution > 0)) f.fail(res, fmt::format("resolution must be > 0 (metres per pixel), got {}", y.resolution));
+  // Nanometre to kilometre pixels: beyond, the map's coordinates underflow (1e-300 gave "border has
+  // zero area") or pass the coordinate limit.
+  constexpr double kMinResolution = 1e-9, kMaxResolution = 1e6;
+  if (!(y.resolution >= kMinResolution && y.resolution <= kMaxResolution))
+    f.fail(res, fmt::format("resolution must be in [{:g}, {:g}] (metres per pixel), got {}", kMinResolution, kMaxResolution,
+                            y.resolution));
   parse_origin(f, y);
   y.negate = parse_negate(f);
   y.occupied_thresh = f.threshold("occupied_thresh");
@@ -147,7 +152,12 @@ MapYaml parse_fields(const Fields& f) {
 MapYaml parse_map_yaml(const std::string& text, const std::string& source) {
   YAML::Node doc;
   try {
-    doc = YAML::Load(text);
+    // Every document is read: a second one ("---" then image: other.pgm) would otherwise be
+    // ignored without a word.
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1)
+      throw InputError(fmt::format("{}: holds {} YAML documents; a map_server map YAML is one", source, docs.size()));
+    if (!docs.empty()) doc = docs.front();
   } catch (const YAML::Exception& e) {
     throw InputError(fmt::format("{}:{}: malformed YAML: {}", source, e.mark.line + 1, e.msg));
   }

@@ -54,6 +54,17 @@ class PgmScanner {
   }
 
   size_t pos() const { return pos_; }
+  void skip_to(size_t at) { pos_ = at; }
+
+  // After the raster only whitespace may follow: more bytes mean a header that states too small
+  // a size (the map would be read cropped) or a second image, which map_server ignores.
+  void expect_end(const Image& img) {
+    const size_t at = pos_;
+    while (pos_ < b_.size() && std::isspace(static_cast<unsigned char>(b_[pos_]))) ++pos_;
+    if (pos_ < b_.size())
+      fail(fmt::format("has {} more bytes after its {} x {} raster (a header with the wrong size, or a second image?)",
+                       b_.size() - at, img.width, img.height));
+  }
 
  private:
   const std::string& b_;
@@ -90,9 +101,11 @@ Image decode_pgm(const std::string& b, const std::string& source) {
   if (b[1] == '5') {
     s.raster_start();
     read_binary_raster(b, s.pos(), img, s);
+    s.skip_to(s.pos() + img.samples.size() * (img.maxval > 255 ? 2 : 1));
   } else {
     for (auto& v : img.samples) v = static_cast<std::uint16_t>(s.number("sample", 0, img.maxval));
   }
+  s.expect_end(img);
   return img;
 }
 
