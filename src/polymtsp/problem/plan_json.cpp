@@ -319,6 +319,29 @@ void check_totals(const PlanReader& rd, const PlanFile& plan) {
                                  within ? "every tour is within its length_limit" : "a tour is over its length_limit"));
 }
 
+// The run's description (docs/PLAN_FORMAT.md: problem, seed, cq, lower_bound, time_s, iterations,
+// status), which the viewer shows: optional for readers, but of the stated type when present, and
+// the lower bound not above the objective it bounds (L; a fleet's max_time).
+void read_run_fields(const PlanReader& rd, const nlohmann::json& j, const PlanFile& plan) {
+  auto present = [&](const char* key) -> const nlohmann::json* {
+    const auto it = j.find(key);
+    return it == j.end() ? nullptr : &*it;
+  };
+  for (const char* key : {"problem", "lower_bound_kind", "status"})
+    if (const auto* v = present(key)) rd.string(*v, key);
+  if (const auto* v = present("seed"); v && !v->is_number_unsigned()) rd.fail("seed", "an integer in [0, 2^64 - 1]", *v);
+  if (const auto* v = present("iterations")) rd.integer(*v, "iterations", 0, std::numeric_limits<long long>::max());
+  if (const auto* v = present("cq")) rd.number(*v, "cq", "a number >= 0", 0);
+  if (const auto* v = present("time_s"); v && !v->is_null()) rd.number(*v, "time_s", "null or a number >= 0", 0);
+  if (const auto* v = present("lower_bound")) {
+    const double bound = rd.number(*v, "lower_bound", "a number >= 0", 0);
+    const double objective = plan.format_version >= 3 ? plan.max_time : plan.max_length;
+    if (bound > objective && !recorded_equal(bound, objective))
+      throw InputError(fmt::format("{}: lower_bound {} is above the {} {} it bounds", rd.source(), bound,
+                                   plan.format_version >= 3 ? "max_time" : "max_length", objective));
+  }
+}
+
 // Every input city but the depot's in exactly one tour (docs/PLAN_FORMAT.md), when the plan
 // records how many there are; and the recorded total length is the tours' sum.
 void read_coverage(const PlanReader& rd, const nlohmann::json& j, PlanFile& plan) {
@@ -404,6 +427,7 @@ PlanFile plan_from_json(const nlohmann::json& j, const std::string& source) {
   if (plan.format_version < 3) plan.max_time = plan.max_length;
   check_totals(rd, plan);
   read_coverage(rd, j, plan);
+  read_run_fields(rd, j, plan);
   return plan;
 }
 
