@@ -422,6 +422,11 @@ PlanFile plan_from_json(const nlohmann::json& j, const std::string& source) {
     tour.end = plan.depot;
     tour.time = tour.length;
     if (plan.format_version >= 3) read_tour_fleet(rd, tours[t], where, t, tour);
+    // Version 2: the paper's closed routes run from the depot back to it (written from the same
+    // doubles, so exactly).
+    if (plan.format_version == 2 &&
+        !(geometry::same_coordinates(tour.path.front(), plan.depot) && geometry::same_coordinates(tour.path.back(), plan.depot)))
+      throw InputError(fmt::format("{}: {}.path does not start and end at the depot", rd.source(), where));
     if (plan.format_version >= 2) read_tour_goals(rd, tours[t], where, tour, plan.format_version);
   }
   if (plan.format_version < 3) plan.max_time = plan.max_length;
