@@ -38,6 +38,7 @@ int cmd_import_grid(const ImportGridOptions& o) {
   const int png_id = outs.add_file("--png", o.png);
   outs.add_input("the map", o.map);
   const grid::GridMap g = grid::import_grid_map(io::read_text_file(o.map), o.map, o.grid);
+  outs.add_input("the map's image", g.yaml.image_path);
   const io::MapFile m = io::grid_map_file(g, o.map);
   for (const auto& w : m.warnings) fmt::print(stderr, "polymtsp: warning: {}\n", w);
   const geometry::Domain d = problem::map_domain(io::problem_input(m));  // the polygon must be a valid map

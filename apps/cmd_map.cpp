@@ -145,6 +145,7 @@ int cmd_render(const std::string& path, const std::string& svg, const std::strin
   std::optional<problem::PlanFile> plan;
   if (!plan_path.empty()) plan = problem::plan_from_json(io::read_text_file(plan_path), plan_path);
   LoadedMap m = load_map(path, co);
+  outs.add_input("the map's image", m.file.image_file);
   if (plan && !plan->map_sha256)
     fmt::print(stderr, "polymtsp: warning: {} records no map SHA-256 (format version {}), so it is not checked against {}\n",
                plan_path, plan->format_version, path);

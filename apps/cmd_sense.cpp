@@ -79,6 +79,7 @@ int cmd_sense(const std::string& path, const SenseOptions& so, const CommonOptio
   if (so.check && so.component != "all")
     throw InputError("--component chooses what to place; --check always samples every component of the free space");
   LoadedMap m = load_map(path, co);
+  outs.add_input("the map's image", m.file.image_file);
   if (!m.env)
     throw InputError(
         fmt::format("{}: sensing needs a map (a {} instance has no obstacles)", path, io::format_name(m.file.format)));

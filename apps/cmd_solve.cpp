@@ -193,6 +193,7 @@ int cmd_solve(SolveOptions& so) {
   const paths::ProgressFn progress = so.progress || !so.quiet ? preprocess_progress(so.progress) : paths::ProgressFn{};
   io::MapFile file;
   paths::run_stage(progress, paths::PreprocessStage::ReadMap, [&] { file = read_map(so.path, so.co); });
+  outs.add_input("the map's image", file.image_file);
   print_warnings(file);
   PictureBase pb;
   pb.unit = world_unit(file);

@@ -20,8 +20,10 @@ struct ViewArgs {
 
 // The map in its file's own coordinates (the plan's), refused when the plan records another
 // map's SHA-256 (as render --plan does) unless --force.
-viz::ViewerMap viewer_map(const ViewArgs& a, const problem::PlanFile& plan, std::optional<grid::GridMap>& grid) {
+viz::ViewerMap viewer_map(const ViewArgs& a, const problem::PlanFile& plan, std::optional<grid::GridMap>& grid,
+                          io::Outputs& outs) {
   io::MapFile f = read_map(a.map, a.co);
+  outs.add_input("the map's image", f.image_file);
   print_warnings(f);
   if (!plan.map_sha256)
     fmt::print(stderr, "polymtsp: warning: {} records no map SHA-256 (format version {}), so it is not checked against {}\n",
@@ -46,9 +48,8 @@ viz::ViewerMap viewer_map(const ViewArgs& a, const problem::PlanFile& plan, std:
 }
 
 // --frames: solve --frames DIR's frames.json, given as the file or as DIR.
-viz::Frames frames_of(const std::string& given) {
-  const std::string path = std::filesystem::is_directory(given) ? (std::filesystem::path(given) / "frames.json").string() : given;
-  return viz::frames_from_json(io::read_text_file(path), path);
+std::string frames_file(const std::string& given) {
+  return std::filesystem::is_directory(given) ? (std::filesystem::path(given) / "frames.json").string() : given;
 }
 
 int cmd_view(const ViewArgs& a) {
@@ -56,7 +57,8 @@ int cmd_view(const ViewArgs& a) {
   const int out_id = outs.add_file("--out", a.out);
   outs.add_input("the plan", a.plan);
   outs.add_input("--map", a.map);
-  outs.add_input("--frames", a.frames);  // a frames.json file (a directory is no file input)
+  const std::string frames_path = a.frames.empty() ? std::string() : frames_file(a.frames);
+  outs.add_input("--frames", frames_path);
   const std::string text = io::read_text_file(a.plan);
   nlohmann::json doc;
   try {
@@ -68,9 +70,9 @@ int cmd_view(const ViewArgs& a) {
   const problem::PlanFile plan = problem::plan_from_json(doc, a.plan);
   std::optional<grid::GridMap> grid;
   std::optional<viz::ViewerMap> map;
-  if (!a.map.empty()) map = viewer_map(a, plan, grid);
+  if (!a.map.empty()) map = viewer_map(a, plan, grid, outs);
   std::optional<viz::Frames> frames;
-  if (!a.frames.empty()) frames = frames_of(a.frames);
+  if (!frames_path.empty()) frames = viz::frames_from_json(io::read_text_file(frames_path), frames_path);
   const std::string title = a.title.empty() ? std::filesystem::path(a.plan).filename().string() : a.title;
   outs.set(out_id, viz::plan_viewer_html(doc, a.plan, map ? &*map : nullptr, title, frames ? &*frames : nullptr));
   outs.commit();

@@ -1,6 +1,10 @@
 // Geodesic preprocessing and queries (issue: geodesic distances).
 #include <benchmark/benchmark.h>
 
+#include <map>
+#include <memory>
+#include <string>
+
 #include "bench_support.hpp"
 #include "polymtsp/mesh/environment.hpp"
 #include "polymtsp/paths/geodesic_oracle.hpp"
@@ -98,8 +102,9 @@ struct NearFixture {
   }
 };
 static const NearFixture& near_fixture(const char* rel) {
-  static NearFixture* f = nullptr;  // every benchmark below uses the same map
-  if (!f) f = new NearFixture(rel);
+  static std::map<std::string, std::unique_ptr<NearFixture>> fixtures;  // one per map, built on first use
+  std::unique_ptr<NearFixture>& f = fixtures[rel];
+  if (!f) f = std::make_unique<NearFixture>(rel);
   return *f;
 }
 

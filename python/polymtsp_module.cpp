@@ -20,6 +20,7 @@
 
 #include "polymtsp/paths/geodesic_oracle.hpp"
 #include "polymtsp/polymtsp.hpp"
+#include "polymtsp/problem/json_fields.hpp"
 #include "polymtsp/problem/problem_input.hpp"
 
 namespace py = pybind11;
@@ -70,12 +71,17 @@ nlohmann::json to_json(const py::handle& obj, const std::string& field) {
   try {
     text = py::module_::import("json").attr("dumps")(obj, py::arg("allow_nan") = false).cast<std::string>();
   } catch (py::error_already_set& e) {
-    if (!e.matches(PyExc_ValueError) && !e.matches(PyExc_TypeError) && !e.matches(PyExc_OverflowError)) throw;
+    if (!e.matches(PyExc_ValueError) && !e.matches(PyExc_TypeError) && !e.matches(PyExc_OverflowError) &&
+        !e.matches(PyExc_RecursionError))
+      throw;
     throw polymtsp::InputError(field, "cannot be written as JSON: " + py::str(e.value()).cast<std::string>());
   }
+  // Strict as the files: json.dumps writes the keys 1 and "1" of one dict both as "1".
   try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception&) {
+    return polymtsp::parse_json_document(text);
+  } catch (const polymtsp::InputError& e) {
+    const std::string why = e.what();
+    if (why.find("appears twice") != std::string::npos) throw polymtsp::InputError(field, why);
     throw polymtsp::InputError(field, "holds a number beyond a double's range or a string with a lone surrogate");
   }
 }
@@ -127,12 +133,12 @@ polymtsp::ProblemOptions problem_options(std::optional<double> robot_radius, std
   if (!fleet.is_none()) {
     if (!py::isinstance<py::dict>(fleet))
       throw polymtsp::InputError("fleet", "must be a dict like fleet.json ({\"robots\": [...]})");
-    opt.fleet = polymtsp::problem::fleet_from_json(to_json(fleet, "fleet").dump(), "fleet");
+    opt.fleet = polymtsp::problem::fleet_from_document(to_json(fleet, "fleet"), "fleet");
   }
   if (robot_radius && !(std::isfinite(*robot_radius) && *robot_radius >= 0))
     throw polymtsp::InputError("robot_radius", "must be a finite number >= 0, got " + std::to_string(*robot_radius));
-  if (scale && !(std::isfinite(*scale) && *scale > 0))
-    throw polymtsp::InputError("scale", "must be a positive number, got " + std::to_string(*scale));
+  if (scale && !polymtsp::problem::acceptable_scale(*scale))
+    throw polymtsp::InputError("scale", polymtsp::problem::scale_rule(*scale));
   if (threads < 0) throw polymtsp::InputError("threads", "must be >= 0 (0: all cores), got " + std::to_string(threads));
   opt.robot_radius = robot_radius;
   opt.scale = scale;
@@ -308,7 +314,7 @@ void bind_problem(py::module_& m) {
           py::arg("solvers") = py::none(), py::arg("exact_field_limit") = py::none(),
           "Reads a map or instance file (any format `polymtsp solve` reads) and builds its Problem.\n\n"
           "robot_radius: world units (>= 0), default the file's ROBOT_RADIUS or 0; scale: world units per map unit\n"
-          "(> 0), default the file's; depot: None, 'center', 'X,Y', 'city:I', an (x, y) pair or an input city index;\n"
+          "(in [1e-9, 1e9]), default the file's; depot: None, 'center', 'X,Y', 'city:I', an (x, y) pair or an input city index;\n"
           "cities: a separate city file; threads: preprocessing threads (0 = all cores); fleet: a dict in the form\n"
           "of fleet.json (docs/FLEET.md: per robot start, end 'start'|'open'|[x, y], max_length, speed, name);\n"
           "solvers: None (any solver), or the solvers you will plan with, each a name or a (name, params) pair:\n"

@@ -184,6 +184,15 @@ TEST(Suite, RefusesBadNumbersBeforeRunning) {
                polymtsp::InputError);
   // The same suite with fewer trials is fine.
   EXPECT_NO_THROW(parse(suite_text(R"("k": [2, 3, 4, 5, 6, 7, 8, 9, 10], "trials": 100)", R"(["som-cc"])")));
+  // A fleet value nested as deep went through dump() on its way to the fleet reader.
+  try {
+    parse(R"({"problems": [{"name": "w", "map": "data/warehouse.txt", "range": 5, "fleet": {"robots": [{"speed": )" +
+          std::string(100000, '[') + std::string(100000, ']') + R"(}]}}], "solvers": ["som-cc"]})");
+    ADD_FAILURE() << "deep fleet accepted";
+  } catch (const polymtsp::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("speed must be a positive finite number, got an array of 1"), std::string::npos)
+        << e.what();
+  }
   // k nested 10^5 deep overflowed the stack while the message printed it; now one short line.
   try {
     parse(suite_text(R"("k": )" + std::string(100000, '[') + std::string(100000, ']')));

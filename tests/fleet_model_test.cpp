@@ -121,6 +121,12 @@ TEST(JsonDescribe, ShowsSmallValuesAndNamesLargeOnes) {
   EXPECT_EQ(polymtsp::json_describe(json::parse(R"({"a": 1, "b": [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13]})")),
             R"({"a":1,"b":[1,2,3,4,5,6,7,8,9,10,11,12,1...)");  // cut to 40 characters
   EXPECT_EQ(polymtsp::json_describe(json(std::string(500, 'a'))), "a string of 500 bytes");
+  // Cut before a character, not inside it: 19 x "é" (2 bytes) after the quote fill 39 bytes.
+  std::string accents;
+  for (int i = 0; i < 30; ++i) accents += "\xc3\xa9";
+  std::string shown = "\"";
+  for (int i = 0; i < 19; ++i) shown += "\xc3\xa9";
+  EXPECT_EQ(polymtsp::json_describe(json(accents)), shown + "...");
   const json deep = json::parse(std::string(100000, '[') + std::string(100000, ']'));
   EXPECT_EQ(polymtsp::json_describe(deep), "an array of 1");
 }

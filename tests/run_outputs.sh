@@ -134,6 +134,16 @@ expect_refused "--plan" render m.txt --plan p.json --svg p.json
 expect_refused "the plan" view p.json --map m.txt --out p.json
 expect_refused "--map" view p.json --map m.txt --out m_link.txt
 expect_refused "the map" sense m.txt --range 3 -q --out m_hard.txt
+# A ROS map's image and a frames folder's frames.json are inputs too.
+cp "$(dirname "$MAP")/grid_small.yaml" "$(dirname "$MAP")/grid_small.pgm" .
+cp grid_small.pgm pgm_copy
+expect_refused "the map's image" render grid_small.yaml --svg grid_small.pgm
+expect_refused "the map's image" import-grid grid_small.yaml --out g.txt --png grid_small.pgm
+cmp -s grid_small.pgm pgm_copy || bad "$CASE: the map's image was changed"
+solve --solver som-cc --frames fr --out pf.json || bad "$CASE: solve --frames exit $?"
+cp fr/frames.json frames_copy
+expect_refused "--frames" view pf.json --frames fr --out fr/frames.json
+cmp -s fr/frames.json frames_copy || bad "$CASE: frames.json was changed"
 cmp -s "$MAP" m.txt || bad "$CASE: the map was changed"
 cmp -s p.json p_copy.json || bad "$CASE: the plan was changed"
 rm -rf ./*

@@ -183,6 +183,17 @@ def test_bad_problems_raise_value_error(tmp_path):
         polymtsp.Problem.from_file(WAREHOUSE, fleet={"robots": [{"speed": 10**400}]})
     with pytest.raises(ValueError, match="^fleet cannot be written as JSON: Object of type set"):
         polymtsp.Problem.from_file(WAREHOUSE, fleet={"robots": [{"name": {1, 2}}]})
+    with pytest.raises(ValueError, match='^fleet key "1" appears twice in one object$'):
+        polymtsp.Problem.from_file(WAREHOUSE, fleet={"robots": [{}], 1: 2, "1": 3})
+    deep = []
+    for _ in range(100000):
+        deep = [deep]
+    with pytest.raises(ValueError, match="^fleet cannot be written as JSON: maximum recursion depth"):
+        polymtsp.Problem.from_file(WAREHOUSE, fleet={"robots": [{"speed": deep}]})
+    # A message cuts a long value before a character, never inside one (it raised an empty
+    # ValueError: the text was not UTF-8).
+    with pytest.raises(ValueError, match=r'^fleet: robots\[0\]\.speed must be a positive finite number, got "é+\.\.\.$'):
+        polymtsp.Problem.from_file(WAREHOUSE, fleet={"robots": [{"speed": "é" * 30}]})
 
 
 def test_solvers_choose_the_field_layout():

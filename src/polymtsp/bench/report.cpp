@@ -35,7 +35,8 @@ struct Run {
   std::string key, problem, set, solver;
   std::string where;  ///< "file:line" of the line (messages)
   int k = 0, n = 0, trial = 0;
-  double L = 0, CE = 0, CQ = 0, T = 0;
+  double L = 0, CE = 0, CQ = 0, T = 0;  ///< T = time_s + prep_s
+  double time_s = 0, prep_s = 0;
   double max_time = 0;  ///< the fleet objective, seconds (L for lines written before fleets)
   bool valid = false;
   bool feasible = true;  ///< within every robot's max_length
@@ -88,7 +89,9 @@ std::optional<Run> parse_run(const std::string& line) {
       r.L = r.j.at("L");
       r.CE = r.j.at("CE");
       r.CQ = r.j.at("CQ");
-      r.T = r.j.at("time_s").get<double>() + r.j.value("prep_s", 0.0);
+      r.time_s = r.j.at("time_s").get<double>();
+      r.prep_s = r.j.value("prep_s", 0.0);
+      r.T = r.time_s + r.prep_s;
       r.max_time = r.j.value("max_time", r.L);
     }
   } catch (const std::exception&) {
@@ -102,8 +105,8 @@ std::optional<Run> parse_run(const std::string& line) {
 // the best-known column and the PDM into nonsense: L = -5 gave PDM -1534.7).
 void check_run_values(const Run& r) {
   if (!r.valid) return;
-  const std::pair<const char*, double> figures[] = {
-      {"L", r.L}, {"CE", r.CE}, {"CQ", r.CQ}, {"time_s + prep_s", r.T}, {"max_time", r.max_time}};
+  const std::pair<const char*, double> figures[] = {{"L", r.L},           {"CE", r.CE},         {"CQ", r.CQ},
+                                                    {"time_s", r.time_s}, {"prep_s", r.prep_s}, {"max_time", r.max_time}};
   for (const auto& [name, v] : figures)
     if (!(std::isfinite(v) && v >= 0))
       throw InputError(fmt::format("{}: {} must be a finite number >= 0, got {}", r.where, name, v));
@@ -564,7 +567,7 @@ problem::Problem load_run_problem(const Run& run) {
   po.robot_radius = run.j.value("robot_radius", 0.0);
   const std::string depot = run.j.value("depot_rule", "");
   if (!depot.empty()) problem::parse_depot(depot, po);
-  if (run.j.contains("fleet")) po.fleet = problem::fleet_from_json(run.j["fleet"].dump(), run.key + ": fleet");
+  if (run.j.contains("fleet")) po.fleet = problem::fleet_from_document(run.j["fleet"], run.key + ": fleet");
   return io::load_problem(run.j.at("problem_file"), po);
 }
 

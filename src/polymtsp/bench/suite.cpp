@@ -210,7 +210,7 @@ void parse_fleet(ProblemSpec& p, const nlohmann::json& pj, const std::string& wh
   // Named "fleet" only: its points' labels ("fleet: robots[0].start") reach the runner's messages,
   // which name the problem themselves.
   try {
-    p.fleet = problem::fleet_from_json(fj.dump(), "fleet");
+    p.fleet = problem::fleet_from_document(fj, "fleet");
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}", where, e.what()));
   }
@@ -256,13 +256,21 @@ SolverSpec parse_solver(const nlohmann::json& sj, const std::string& path, std::
   SolverSpec v;
   if (sj.is_string()) {
     v.solver = sj.get<std::string>();
+  } else if (!sj.is_object()) {
+    throw InputError(fmt::format("{}: every solver must be a name or an object, got {}", path, json_describe(sj)));
   } else {
     only_keys(sj, {"name", "solver", "params", "sets", "trials", "comment"}, path + ": solver");
     v.solver = json_string(sj, "solver", path + ": solver");
     v.name = json_string(sj, "name", path + ": solver name");
     v.params = sj.value("params", nlohmann::json::object());
     if (sj.contains("sets")) {
-      v.sets = sj["sets"].get<std::vector<std::string>>();
+      const std::string what = fmt::format("{}: solver '{}': sets", path, v.name.empty() ? v.solver : v.name);
+      if (!sj["sets"].is_array())
+        throw InputError(fmt::format("{} must be a list of set names, got {}", what, json_describe(sj["sets"])));
+      for (const auto& set : sj["sets"]) {
+        if (!set.is_string()) throw InputError(fmt::format("{} must be a list of set names, got {}", what, json_describe(set)));
+        v.sets.push_back(set.get<std::string>());
+      }
       if (v.sets.empty())
         throw InputError(fmt::format("{}: solver '{}': empty sets list (leave 'sets' out to run on every problem)", path,
                                      v.name.empty() ? v.solver : v.name));

@@ -154,7 +154,9 @@ MapYaml parse_map_yaml(const std::string& text, const std::string& source) {
   try {
     // Every document is read: a second one ("---" then image: other.pgm) would otherwise be
     // ignored without a word.
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    // (An empty document, as a trailing "---" makes, does not count.)
+    std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    std::erase_if(docs, [](const YAML::Node& d) { return d.IsNull(); });
     if (docs.size() > 1)
       throw InputError(fmt::format("{}: holds {} YAML documents; a map_server map YAML is one", source, docs.size()));
     if (!docs.empty()) doc = docs.front();

@@ -30,6 +30,7 @@ MapFile grid_map_file(const grid::GridMap& g, const std::string& source) {
 MapFile read_grid_map(const std::string& yaml_text, const std::string& source, const grid::GridOptions& opt) {
   const grid::GridMap g = grid::import_grid_map(yaml_text, source, opt);
   MapFile m = grid_map_file(g, source);
+  m.image_file = g.yaml.image_path;
   std::string bytes;  // the YAML followed by its image (appended: GCC 12 misreports `a + b` here)
   bytes.reserve(yaml_text.size() + g.image_bytes.size());
   bytes.append(yaml_text).append(g.image_bytes);

@@ -47,6 +47,7 @@ struct MapFile {
   /// City-city distance without a map: TSPLIB EDGE_WEIGHT_TYPE, else real Euclidean.
   geometry::Metric metric = geometry::Metric::Euclidean;
   std::optional<grid::GridReport> grid;  ///< what the grid import did (RosGrid only)
+  std::string image_file;                ///< RosGrid: the image file read with the YAML (its resolved path)
 };
 
 /// Reads and parses any supported format (detected from the content). Throws InputError with

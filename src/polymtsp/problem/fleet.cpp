@@ -139,6 +139,10 @@ Fleet fleet_from_json(const std::string& text, const std::string& source) {
   } catch (const InputError& e) {
     throw InputError(located(source, e.what()));
   }
+  return fleet_from_document(j, source);
+}
+
+Fleet fleet_from_document(const nlohmann::json& j, const std::string& source) {
   if (!j.is_object()) throw InputError(located(source, "the fleet must be a JSON object {\"robots\": [...]}"));
   if (const auto key = unknown_key(j, {"robots"}))
     throw InputError(located(source, fmt::format("unknown field \"{}\" (known: robots)", *key)));
@@ -146,7 +150,7 @@ Fleet fleet_from_json(const std::string& text, const std::string& source) {
   if (it == j.end()) throw InputError(located(source, "robots is missing"));
   if (!it->is_array() || it->empty())
     throw InputError(located(source, fmt::format("robots must be a non-empty array of robots, got {}",
-                                                 it->is_array() ? "an empty array" : it->dump())));
+                                                 it->is_array() ? "an empty array" : json_describe(*it))));
   Fleet f;
   for (size_t i = 0; i < it->size(); ++i) f.robots.push_back(RobotReader(source, i).read((*it)[i]));
   check_fleet(f, source);

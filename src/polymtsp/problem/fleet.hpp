@@ -8,6 +8,7 @@
 // points lie in the free space is the Problem's check (ProblemOptions::fleet), which turns the
 // points into oracle ids (solvers::RobotSpec).
 #include <limits>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,6 +60,8 @@ void check_fleet(const Fleet& fleet, const std::string& source);
 /// unknown fields refused. Throws InputError "SOURCE: robots[1].end must be \"start\", \"open\"
 /// or [x, y], got \"back\"" naming the first bad field.
 Fleet fleet_from_json(const std::string& json_text, const std::string& source);
+/// The same for a document already parsed (a suite's or a run line's "fleet" value).
+Fleet fleet_from_document(const nlohmann::json& fleet, const std::string& source);
 
 /// The short per-fleet-wide form of the command line, each list optional.
 struct FleetLists {

@@ -57,7 +57,10 @@ std::string json_describe(const nlohmann::json& v) {
     return fmt::format("a string of {} bytes", v.get_ref<const std::string&>().size());
   if (small_json(v, 4, budget)) {
     const std::string s = v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-    return s.size() > kShown ? s.substr(0, kShown) + "..." : s;
+    if (s.size() <= kShown) return s;
+    size_t cut = kShown;  // not inside a UTF-8 character: back up over its continuation bytes
+    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
+    return s.substr(0, cut) + "...";
   }
   if (v.is_array()) return fmt::format("an array of {}", v.size());
   return fmt::format("an object of {} keys", v.size());

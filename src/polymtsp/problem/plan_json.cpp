@@ -400,7 +400,7 @@ PlanFile plan_from_json(const nlohmann::json& j, const std::string& source) {
   plan.max_length = rd.number(rd.field(j, "", "max_length"), "max_length", "a number >= 0", 0);
   // Version 1 writers always wrote scale, but the version 1 reader did not need it.
   if (plan.format_version >= 2 || j.contains("scale")) {
-    plan.scale = rd.number(rd.field(j, "", "scale"), "scale", "a number > 0", std::numeric_limits<double>::min());
+    plan.scale = rd.number(rd.field(j, "", "scale"), "scale", "a number", -INFINITY);
     if (!acceptable_scale(plan.scale)) throw InputError(fmt::format("{}: scale {}", source, scale_rule(plan.scale)));
   }
   if (plan.format_version >= 2) read_provenance(rd, j, plan);
