@@ -81,8 +81,10 @@ nlohmann::json to_json(const py::handle& obj, const std::string& field) {
     return polymtsp::parse_json_document(text);
   } catch (const polymtsp::InputError& e) {
     const std::string why = e.what();
-    if (why.find("appears twice") != std::string::npos) throw polymtsp::InputError(field, why);
-    throw polymtsp::InputError(field, "holds a number beyond a double's range or a string with a lone surrogate");
+    // Malformed text can only come from values json.dumps writes but JSON cannot read back.
+    if (why.rfind("not valid JSON", 0) == 0)
+      throw polymtsp::InputError(field, "holds a number beyond a double's range or a string with a lone surrogate");
+    throw polymtsp::InputError(field, why);
   }
 }
 py::object from_json(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }

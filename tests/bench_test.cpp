@@ -190,16 +190,14 @@ TEST(Suite, RefusesBadNumbersBeforeRunning) {
           std::string(100000, '[') + std::string(100000, ']') + R"(}]}}], "solvers": ["som-cc"]})");
     ADD_FAILURE() << "deep fleet accepted";
   } catch (const polymtsp::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("speed must be a positive finite number, got an array of 1"), std::string::npos)
-        << e.what();
+    EXPECT_EQ(std::string(e.what()), "t.json: nests arrays and objects more than 64 levels deep");
   }
   // k nested 10^5 deep overflowed the stack while the message printed it; now one short line.
   try {
     parse(suite_text(R"("k": )" + std::string(100000, '[') + std::string(100000, ']')));
     ADD_FAILURE() << "deep k accepted";
   } catch (const polymtsp::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("got an array of 1"), std::string::npos) << e.what();
-    EXPECT_LT(std::string(e.what()).size(), 200u) << e.what();
+    EXPECT_EQ(std::string(e.what()), "t.json: nests arrays and objects more than 64 levels deep");
   }
 }
 

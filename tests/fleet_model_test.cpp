@@ -87,9 +87,13 @@ TEST(FleetJson, RefusesBadFieldsNamingThem) {
   EXPECT_EQ(fleet_error(R"({"robot": []})"), R"(fleet.json: unknown field "robot" (known: robots))");
   EXPECT_EQ(fleet_error("[1]"), R"(fleet.json: the fleet must be a JSON object {"robots": [...]})");
   // A value nested 10^5 deep: the message described it by dump(), whose recursion overflowed the
-  // stack (a hostile-input sweep); now it names its kind, in one short line.
+  // stack (a hostile-input sweep); such nesting is now refused by the parser. At the limit the
+  // message names the value's kind, in one short line.
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
   EXPECT_EQ(fleet_error(R"({"robots": [{"speed": )" + deep + "}]}"),
+            "fleet.json: nests arrays and objects more than 64 levels deep");
+  const std::string at_limit = std::string(61, '[') + std::string(61, ']');  // 3 levels above it
+  EXPECT_EQ(fleet_error(R"({"robots": [{"speed": )" + at_limit + "}]}"),
             "fleet.json: robots[0].speed must be a positive finite number, got an array of 1");
   EXPECT_EQ(fleet_error(R"({"robots": [{"start": [[[1, 2]]]}]})"),
             "fleet.json: robots[0].start must be [x, y] (2 numbers), got [[[1,2]]]");

@@ -190,6 +190,11 @@ def test_bad_problems_raise_value_error(tmp_path):
         deep = [deep]
     with pytest.raises(ValueError, match="^fleet cannot be written as JSON: maximum recursion depth"):
         polymtsp.Problem.from_file(WAREHOUSE, fleet={"robots": [{"speed": deep}]})
+    nested = []
+    for _ in range(100):
+        nested = [nested]
+    with pytest.raises(ValueError, match="^fleet nests arrays and objects more than 64 levels deep$"):
+        polymtsp.Problem.from_file(WAREHOUSE, fleet={"robots": [{"speed": nested}]})
     # A message cuts a long value before a character, never inside one (it raised an empty
     # ValueError: the text was not UTF-8).
     with pytest.raises(ValueError, match=r'^fleet: robots\[0\]\.speed must be a positive finite number, got "é+\.\.\.$'):

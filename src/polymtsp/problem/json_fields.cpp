@@ -35,8 +35,13 @@ nlohmann::json parse_json_document(const std::string& text) {
   // The keys seen in each open object, innermost last (arrays push nothing: their elements are
   // values, and an object inside one opens its own set).
   std::vector<std::set<std::string>> open;
-  auto strict = [&](int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+  auto strict = [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
     using E = nlohmann::json::parse_event_t;
+    // Copying or printing a JSON value recurses once per level: a value nested 10^5 deep
+    // overflowed the stack (under ASan already in a copy the suite reader makes). No document of
+    // this project nests beyond a few levels.
+    if ((event == E::object_start || event == E::array_start) && depth >= kMaxJsonDepth)
+      throw InputError(fmt::format("nests arrays and objects more than {} levels deep", kMaxJsonDepth));
     if (event == E::object_start) open.emplace_back();
     if (event == E::object_end) open.pop_back();
     if (event == E::key && !open.back().insert(parsed.get<std::string>()).second)

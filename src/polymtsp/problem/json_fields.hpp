@@ -36,10 +36,12 @@ std::string json_describe(const nlohmann::json& v);
 std::string json_string(const nlohmann::json& obj, const char* key, const std::string& what, const std::string& fallback = "");
 
 /// Parses a JSON document (plan, fleet, suite, frames file) strictly: besides malformed JSON
-/// ("not valid JSON (...)"), an object that names a key twice is refused ("key \"depot\" appears
-/// twice in one object"), where the parser would silently keep the last. Throws InputError with
-/// that reason alone; the caller prefixes its file name.
+/// ("not valid JSON (...)"), nesting deeper than kMaxJsonDepth and an object that names a key twice are refused ("key \"depot\"
+/// appears twice in one object"), where the parser would silently keep the last. Throws InputError with that reason alone; the
+/// caller prefixes its file name.
 nlohmann::json parse_json_document(const std::string& text);
+/// Deepest nesting of arrays and objects parse_json_document accepts.
+inline constexpr int kMaxJsonDepth = 64;
 
 /// The first key of object `obj` that is not in `known` (none when all are): readers refuse it,
 /// each in its own words, instead of ignoring a misspelt or newer field.
