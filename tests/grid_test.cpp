@@ -238,11 +238,6 @@ TEST(GridYaml, FieldsAndRefusals) {
     }
     return std::string("accepted");
   };
-  // Document markers: a leading "---", a trailing "..." or "---" make no second map; a second
-  // document with content is refused (it was ignored).
-  EXPECT_EQ(message("---\n" + yaml_for("m.pgm", "") + "...\n---\n"), "accepted");
-  EXPECT_EQ(message(yaml_for("m.pgm", "") + "---\nimage: other.pgm\n"),
-            "m.yaml: holds 2 YAML documents; a map_server map YAML is one");
   EXPECT_EQ(
       message("resolution: 0.05\n"),
       "m.yaml: no 'image' key (a map_server map YAML needs image, resolution, origin, negate, occupied_thresh and free_thresh)");

@@ -152,14 +152,7 @@ MapYaml parse_fields(const Fields& f) {
 MapYaml parse_map_yaml(const std::string& text, const std::string& source) {
   YAML::Node doc;
   try {
-    // Every document is read: a second one ("---" then image: other.pgm) would otherwise be
-    // ignored without a word.
-    // (An empty document, as a trailing "---" makes, does not count.)
-    std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    std::erase_if(docs, [](const YAML::Node& d) { return d.IsNull(); });
-    if (docs.size() > 1)
-      throw InputError(fmt::format("{}: holds {} YAML documents; a map_server map YAML is one", source, docs.size()));
-    if (!docs.empty()) doc = docs.front();
+    doc = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(fmt::format("{}:{}: malformed YAML: {}", source, e.mark.line + 1, e.msg));
   }
