@@ -296,13 +296,14 @@ bool recorded_equal(double recorded, double recomputed) {
 // The plan-wide figures must follow from the tours (a hand-edited plan must not show a length,
 // time or feasibility its tours do not have): L is the longest tour, and from version 3 each
 // tour's time is its length over its speed, max_time the longest time, and feasible says whether
-// every tour is within its length_limit.
-void check_totals(const PlanReader& rd, const PlanFile& plan) {
-  double longest = 0, slowest = 0;
+// every tour is within its length_limit; total_length, when recorded, is the tours' sum.
+void check_totals(const PlanReader& rd, const nlohmann::json& j, const PlanFile& plan) {
+  double longest = 0, slowest = 0, sum = 0;
   bool within = true;
   for (size_t t = 0; t < plan.tours.size(); ++t) {
     const PlanTour& tour = plan.tours[t];
     longest = std::max(longest, tour.length);
+    sum += tour.length;
     slowest = std::max(slowest, tour.time);
     if (tour.length_limit && over_length_limit(tour.length, *tour.length_limit)) within = false;
     if (plan.format_version >= 3 && !recorded_equal(tour.time, tour.length / tour.speed))
@@ -311,6 +312,11 @@ void check_totals(const PlanReader& rd, const PlanFile& plan) {
   }
   if (!recorded_equal(plan.max_length, longest))
     throw InputError(fmt::format("{}: max_length {} is not the longest tour length {}", rd.source(), plan.max_length, longest));
+  if (const auto it = j.find("total_length"); it != j.end()) {
+    const double total = rd.number(*it, "total_length", "a number >= 0", 0);
+    if (!recorded_equal(total, sum))
+      throw InputError(fmt::format("{}: total_length {} is not the sum of the tour lengths {}", rd.source(), total, sum));
+  }
   if (plan.format_version < 3) return;
   if (!recorded_equal(plan.max_time, slowest))
     throw InputError(fmt::format("{}: max_time {} is not the longest tour time {}", rd.source(), plan.max_time, slowest));
@@ -343,15 +349,8 @@ void read_run_fields(const PlanReader& rd, const nlohmann::json& j, const PlanFi
 }
 
 // Every input city but the depot's in exactly one tour (docs/PLAN_FORMAT.md), when the plan
-// records how many there are; and the recorded total length is the tours' sum.
+// records how many there are.
 void read_coverage(const PlanReader& rd, const nlohmann::json& j, PlanFile& plan) {
-  if (const auto it = j.find("total_length"); it != j.end()) {
-    const double total = rd.number(*it, "total_length", "a number >= 0", 0);
-    double sum = 0;
-    for (const PlanTour& t : plan.tours) sum += t.length;
-    if (!recorded_equal(total, sum))
-      throw InputError(fmt::format("{}: total_length {} is not the sum of the tour lengths {}", rd.source(), total, sum));
-  }
   const auto it = j.find("cities");
   if (it == j.end()) return;
   plan.cities = static_cast<int>(rd.integer(*it, "cities", 1, std::numeric_limits<int>::max()));
@@ -430,7 +429,7 @@ PlanFile plan_from_json(const nlohmann::json& j, const std::string& source) {
     if (plan.format_version >= 2) read_tour_goals(rd, tours[t], where, tour, plan.format_version);
   }
   if (plan.format_version < 3) plan.max_time = plan.max_length;
-  check_totals(rd, plan);
+  check_totals(rd, j, plan);
   read_coverage(rd, j, plan);
   read_run_fields(rd, j, plan);
   return plan;
